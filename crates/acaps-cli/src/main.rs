@@ -1,0 +1,2 @@
+//! `acaps`: the command-line front end (in progress).
+fn main() {}

@@ -1,0 +1,83 @@
+//! Atmosphere models (MODEL.md §4): exponential and tabulated.
+//!
+//! Altitude is `h = r − R` over the planet's reference sphere, m.
+
+mod exponential;
+mod table;
+
+pub use exponential::Exponential;
+pub use table::{builtin_table, Table, BUILTIN_TABLES};
+
+use thiserror::Error;
+
+/// Why an atmosphere table could not be built or read.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum AtmosphereError {
+    #[error("{source_name}: {message}")]
+    Format { source_name: String, message: String },
+    #[error("{source_name}: altitudes must increase strictly: row {row} has {altitude_m} m after {previous_m} m")]
+    NonIncreasingAltitude { source_name: String, row: usize, altitude_m: f64, previous_m: f64 },
+    #[error("{source_name}: density must be positive and finite: row {row} (altitude {altitude_m} m) has {density_kg_m3} kg/m³")]
+    NonPositiveDensity { source_name: String, row: usize, altitude_m: f64, density_kg_m3: f64 },
+    #[error("cannot read atmosphere file {path}: {message}")]
+    Io { path: String, message: String },
+}
+
+/// Atmospheric properties at one altitude.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AtmosphereSample {
+    pub density_kg_m3: f64,
+    pub temperature_k: Option<f64>,
+    pub pressure_pa: Option<f64>,
+    pub speed_of_sound_m_s: Option<f64>,
+}
+
+/// One atmosphere model.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Atmosphere {
+    Exponential(Exponential),
+    Table(Table),
+}
+
+impl Atmosphere {
+    /// Density at `altitude_m`, kg/m³ (never NaN for finite input).
+    #[inline]
+    pub fn density(&self, altitude_m: f64) -> f64 {
+        match self {
+            Atmosphere::Exponential(e) => e.density(altitude_m),
+            Atmosphere::Table(t) => t.density(altitude_m),
+        }
+    }
+    /// All properties the model has at `altitude_m`.
+    pub fn sample(&self, altitude_m: f64) -> AtmosphereSample {
+        match self {
+            Atmosphere::Exponential(e) => AtmosphereSample {
+                density_kg_m3: e.density(altitude_m),
+                temperature_k: None,
+                pressure_pa: None,
+                speed_of_sound_m_s: None,
+            },
+            Atmosphere::Table(t) => t.sample(altitude_m),
+        }
+    }
+    /// Lowest altitude at which the model is defined, if it has one
+    /// (a table that does not start at 0 m). Below it a simulation stops
+    /// with an error.
+    pub fn lower_limit_m(&self) -> Option<f64> {
+        match self {
+            Atmosphere::Exponential(_) => None,
+            Atmosphere::Table(t) => t.lower_limit_m(),
+        }
+    }
+    /// Short description for pre-flight printouts.
+    pub fn describe(&self) -> String {
+        match self {
+            Atmosphere::Exponential(e) => format!(
+                "exponential: rho0 {} kg/m3 at {} m, scale height {} m",
+                e.density_kg_m3, e.reference_altitude_m, e.scale_height_m
+            ),
+            Atmosphere::Table(t) => format!("table `{}` ({} shells, {} to {} m)", t.name, t.len(), t.altitudes_m()[0], t.altitudes_m()[t.len() - 1]),
+        }
+    }
+}

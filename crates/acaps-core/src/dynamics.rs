@@ -1,0 +1,373 @@
+//! The equations of motion in canonical units (MODEL.md §2, §5).
+//!
+//! State vector (canonical, radians), indices [`R`] … [`HEAT`]:
+//! `[r̄, θ, φ, v̄, ψ, γ, m̄, Q̄]` — radius in planet radii, longitude, latitude,
+//! speed relative to the rotating planet in units of V = √(μ/R), Vinh heading
+//! ψ (from east toward north), flight-path angle, mass in units of the entry
+//! mass, and the stagnation heat load integrated as an eighth state so that
+//! it shares the integrator's accuracy and dense output.
+//!
+//! All SI ⇄ canonical conversion lives in [`Scales`] and [`Dynamics`]; every
+//! force formula lives in [`Dynamics::forces`], shared by the right-hand side
+//! and the post-flight outputs.
+
+use crate::atmosphere::Atmosphere;
+use crate::guidance::{Command, FlightState};
+use crate::planet::{GravityModel, Planet, ZonalGravity};
+use crate::vehicle::{Aerodynamics, Heating, Vehicle};
+use crate::STANDARD_GRAVITY_M_S2;
+
+/// Size of the integrated state.
+pub const N: usize = 8;
+/// Index of r̄ (radius / R).
+pub const R: usize = 0;
+/// Index of θ (longitude, rad, positive east).
+pub const LON: usize = 1;
+/// Index of φ (latitude, rad, positive north).
+pub const LAT: usize = 2;
+/// Index of v̄ (relative speed / V).
+pub const V: usize = 3;
+/// Index of ψ (Vinh heading from east toward north, rad).
+pub const PSI: usize = 4;
+/// Index of γ (flight-path angle, rad).
+pub const GAMMA: usize = 5;
+/// Index of m̄ (mass / entry mass).
+pub const MASS: usize = 6;
+/// Index of Q̄ (heat load in units of [`Scales::heat_load_j_m2`]).
+pub const HEAT: usize = 7;
+
+/// Which density model is used (MODEL.md §7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum AtmosphereKind {
+    Exponential,
+    Table,
+}
+
+/// The model combination in force: density model, gravity terms, rotation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Models {
+    pub atmosphere: AtmosphereKind,
+    pub gravity: GravityModel,
+    pub rotating: bool,
+}
+
+impl Models {
+    /// The ACAPS fidelity degree `degree` (1–5), MODEL.md §7 / ACAPS Table 2.
+    ///
+    /// ```
+    /// use acaps_core::dynamics::{AtmosphereKind, Models};
+    /// use acaps_core::planet::GravityModel;
+    /// let m = Models::fidelity(4).unwrap();
+    /// assert_eq!((m.atmosphere, m.gravity, m.rotating), (AtmosphereKind::Table, GravityModel::J2, true));
+    /// assert!(Models::fidelity(6).is_none());
+    /// ```
+    pub fn fidelity(degree: u8) -> Option<Self> {
+        use AtmosphereKind::*;
+        use GravityModel::*;
+        let (atmosphere, gravity, rotating) = match degree {
+            1 => (Exponential, InverseSquare, false),
+            2 => (Exponential, InverseSquare, true),
+            3 => (Table, InverseSquare, true),
+            4 => (Table, J2, true),
+            5 => (Table, J3, true),
+            _ => return None,
+        };
+        Some(Self { atmosphere, gravity, rotating })
+    }
+
+    /// The fidelity degree these models are, if they are one.
+    pub fn degree(&self) -> Option<u8> {
+        (1..=5).find(|&d| Self::fidelity(d) == Some(*self))
+    }
+
+    /// The models in words, e.g. "table density, J2 gravity, rotating planet".
+    pub fn describe(&self) -> String {
+        let density = match self.atmosphere {
+            AtmosphereKind::Exponential => "exponential density",
+            AtmosphereKind::Table => "table density",
+        };
+        let gravity = match self.gravity {
+            GravityModel::InverseSquare => "inverse-square gravity",
+            GravityModel::J2 => "J2 gravity",
+            GravityModel::J3 => "J2+J3 gravity",
+        };
+        let rotation = if self.rotating { "rotating planet" } else { "non-rotating planet" };
+        match self.degree() {
+            Some(d) => format!("degree {d}: {density}, {gravity}, {rotation}"),
+            None => format!("custom: {density}, {gravity}, {rotation}"),
+        }
+    }
+}
+
+/// Canonical scales (MODEL.md §5): length R, speed V = √(μ/R), time τ = R/V,
+/// mass M (entry mass), density ρ_ref.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Scales {
+    pub length_m: f64,
+    pub speed_m_s: f64,
+    pub time_s: f64,
+    pub mass_kg: f64,
+    pub density_kg_m3: f64,
+    /// Heat-rate unit: `q̇ = heat_rate_w_m2 · ρ̄^N v̄^M`.
+    pub heat_rate_w_m2: f64,
+    /// Heat-load unit: `Q = heat_load_j_m2 · Q̄` (= heat-rate unit × τ).
+    pub heat_load_j_m2: f64,
+}
+
+impl Scales {
+    /// Acceleration unit V²/R, m/s².
+    pub fn acceleration_m_s2(&self) -> f64 {
+        self.speed_m_s * self.speed_m_s / self.length_m
+    }
+}
+
+/// Non-gravitational and gravitational accelerations at a state, canonical
+/// (units of V²/R), along (u, n, w) of MODEL.md §1, plus what the outputs need.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Forces {
+    /// Density, kg/m³ (SI: it is also an output).
+    pub density_kg_m3: f64,
+    /// Lift and drag accelerations (canonical).
+    pub lift: f64,
+    pub drag: f64,
+    /// Non-gravitational accelerations along velocity, normal, lateral.
+    pub a_s: f64,
+    pub a_n: f64,
+    pub a_w: f64,
+    /// Gravity: radial (outward) and northward components.
+    pub g_r: f64,
+    pub g_phi: f64,
+    /// Heat-rate integrand ρ̄^N v̄^M.
+    pub heat_rate: f64,
+    /// Thrust acceleration T/(m) (canonical) and mass flow dm̄/dt̄.
+    pub thrust: f64,
+    pub mass_rate: f64,
+}
+
+/// The equations of motion of one vehicle about one planet, with every
+/// constant precomputed in canonical units.
+#[derive(Debug, Clone)]
+pub struct Dynamics {
+    scales: Scales,
+    models: Models,
+    planet_radius_m: f64,
+    /// Ω τ (zero when the models say non-rotating).
+    omega: f64,
+    gravity: ZonalGravity,
+    atmosphere: Atmosphere,
+    aerodynamics: Aerodynamics,
+    heating: Heating,
+    /// Ā = ρ_ref A R / M.
+    area: f64,
+    /// g₀ R / V²: converts T/(M g₀) to canonical acceleration.
+    g0: f64,
+    /// Exhaust speed g₀ Isp / V.
+    exhaust_speed: f64,
+}
+
+impl Dynamics {
+    /// Builds the canonical equations. `atmosphere` is the model the
+    /// `models` select; `reference_density_kg_m3` is ρ_ref (any positive
+    /// value; the exponential model's ρ₀ keeps ρ̄ near 1 at the surface).
+    pub fn new(
+        planet: &Planet,
+        atmosphere: Atmosphere,
+        reference_density_kg_m3: f64,
+        vehicle: &Vehicle,
+        heating: Heating,
+        models: Models,
+    ) -> Self {
+        let length_m = planet.radius_m;
+        let speed_m_s = (planet.mu_m3_s2 / length_m).sqrt();
+        let time_s = length_m / speed_m_s;
+        let mass_kg = vehicle.mass_kg;
+        let density_kg_m3 = reference_density_kg_m3;
+        let heat_rate_w_m2 = heating.coefficient
+            * density_kg_m3.powf(heating.density_exponent)
+            * speed_m_s.powf(heating.velocity_exponent)
+            / vehicle.nose_radius_m.sqrt();
+        let scales = Scales {
+            length_m,
+            speed_m_s,
+            time_s,
+            mass_kg,
+            density_kg_m3,
+            heat_rate_w_m2,
+            heat_load_j_m2: heat_rate_w_m2 * time_s,
+        };
+        let omega = if models.rotating { planet.rotation_rad_s * time_s } else { 0.0 };
+        let gravity = ZonalGravity::new(planet.mu_m3_s2, planet.radius_m, planet.j2, planet.j3, models.gravity).canonical();
+        Self {
+            scales,
+            models,
+            planet_radius_m: planet.radius_m,
+            omega,
+            gravity,
+            atmosphere,
+            aerodynamics: vehicle.aerodynamics.clone(),
+            heating,
+            area: density_kg_m3 * vehicle.area_m2 * length_m / mass_kg,
+            g0: STANDARD_GRAVITY_M_S2 * length_m / (speed_m_s * speed_m_s),
+            exhaust_speed: STANDARD_GRAVITY_M_S2 * vehicle.isp_s / speed_m_s,
+        }
+    }
+
+    /// The canonical scales.
+    pub fn scales(&self) -> &Scales {
+        &self.scales
+    }
+    /// The models in force.
+    pub fn models(&self) -> Models {
+        self.models
+    }
+    /// The atmosphere model in use.
+    pub fn atmosphere(&self) -> &Atmosphere {
+        &self.atmosphere
+    }
+    /// The gravity field, canonical (μ = R = 1).
+    pub fn gravity(&self) -> &ZonalGravity {
+        &self.gravity
+    }
+    /// Canonical rotation rate Ω τ (0 when non-rotating).
+    pub fn omega(&self) -> f64 {
+        self.omega
+    }
+
+    /// The canonical state of an entry (SI, radians, Vinh heading ψ);
+    /// heat load starts at zero, mass at 1.
+    pub fn canonical_state(&self, altitude_m: f64, longitude_rad: f64, latitude_rad: f64, speed_m_s: f64, heading_rad: f64, flight_path_angle_rad: f64) -> [f64; N] {
+        let s = &self.scales;
+        [
+            (self.planet_radius_m + altitude_m) / s.length_m,
+            longitude_rad,
+            latitude_rad,
+            speed_m_s / s.speed_m_s,
+            heading_rad,
+            flight_path_angle_rad,
+            1.0,
+            0.0,
+        ]
+    }
+
+    /// The SI flight state of a canonical state.
+    pub fn flight_state(&self, x: &[f64; N]) -> FlightState {
+        let s = &self.scales;
+        let radius_m = x[R] * s.length_m;
+        FlightState {
+            radius_m,
+            altitude_m: radius_m - self.planet_radius_m,
+            longitude_rad: x[LON],
+            latitude_rad: x[LAT],
+            speed_m_s: x[V] * s.speed_m_s,
+            heading_rad: x[PSI],
+            flight_path_angle_rad: x[GAMMA],
+            mass_kg: x[MASS] * s.mass_kg,
+        }
+    }
+
+    /// Altitude of a canonical state, m.
+    #[inline]
+    pub fn altitude_m(&self, x: &[f64; N]) -> f64 {
+        x[R] * self.scales.length_m - self.planet_radius_m
+    }
+
+    /// Accelerations at state `x` under `command` (MODEL.md §2, §3, §6).
+    #[inline]
+    pub fn forces(&self, x: &[f64; N], command: &Command) -> Forces {
+        let (r, phi, v, m) = (x[R], x[LAT], x[V], x[MASS]);
+        let density_kg_m3 = self.atmosphere.density(self.altitude_m(x));
+        let rho = density_kg_m3 / self.scales.density_kg_m3;
+        // Mach is not needed by the constant aerodynamic models (a later
+        // issue's tables get it from the atmosphere's speed of sound).
+        let (cl, cd) = self.aerodynamics.coefficients(command.alpha_rad, None);
+        let k = 0.5 * rho * v * v * self.area / m;
+        let (lift, drag) = (k * cl, k * cd);
+        // T/(M g₀) → canonical acceleration T/m: × g₀R/V² / m̄ (MODEL.md §5).
+        let thrust_per_mass = command.thrust_n / (self.scales.mass_kg * STANDARD_GRAVITY_M_S2);
+        let thrust = thrust_per_mass * self.g0 / m;
+        let mass_rate = if command.thrust_n > 0.0 { -thrust_per_mass * self.g0 / self.exhaust_speed } else { 0.0 };
+        let (sin_a, cos_a) = command.alpha_rad.sin_cos();
+        let (sin_s, cos_s) = command.bank_rad.sin_cos();
+        let up = lift + thrust * sin_a;
+        let (sin_phi, cos_phi) = phi.sin_cos();
+        let (g_r, g_phi) = self.gravity.acceleration(r, sin_phi, cos_phi);
+        Forces {
+            density_kg_m3,
+            lift,
+            drag,
+            a_s: thrust * cos_a - drag,
+            a_n: up * cos_s,
+            a_w: up * sin_s,
+            g_r,
+            g_phi,
+            heat_rate: pow(rho, self.heating.density_exponent) * pow(v, self.heating.velocity_exponent),
+            thrust,
+            mass_rate,
+        }
+    }
+
+    /// The right-hand side dx/dt̄ (MODEL.md §2 in canonical form, §5).
+    #[inline]
+    pub fn rhs(&self, x: &[f64; N], command: &Command, dx: &mut [f64; N]) {
+        let f = self.forces(x, command);
+        let (r, phi, v, psi, gamma) = (x[R], x[LAT], x[V], x[PSI], x[GAMMA]);
+        let (sin_phi, cos_phi) = phi.sin_cos();
+        let (sin_psi, cos_psi) = psi.sin_cos();
+        let (sin_g, cos_g) = gamma.sin_cos();
+        let w = self.omega;
+        // Gravity on (u, n, w), MODEL.md §3.
+        let g_s = f.g_r * sin_g + f.g_phi * cos_g * sin_psi;
+        let g_n = f.g_r * cos_g - f.g_phi * sin_g * sin_psi;
+        let g_w = f.g_phi * cos_psi;
+        let v_cos_g = v * cos_g;
+        dx[R] = v * sin_g;
+        dx[LON] = v_cos_g * cos_psi / (r * cos_phi);
+        dx[LAT] = v_cos_g * sin_psi / r;
+        dx[V] = f.a_s + g_s + w * w * r * cos_phi * (sin_g * cos_phi - cos_g * sin_phi * sin_psi);
+        dx[PSI] = (f.a_w + g_w) / v_cos_g - (v / r) * cos_g * cos_psi * (sin_phi / cos_phi)
+            + 2.0 * w * ((sin_g / cos_g) * cos_phi * sin_psi - sin_phi)
+            - w * w * r * sin_phi * cos_phi * cos_psi / v_cos_g;
+        dx[GAMMA] = (f.a_n + g_n) / v + (v / r) * cos_g + 2.0 * w * cos_phi * cos_psi
+            + w * w * r * cos_phi * (cos_g * cos_phi + sin_g * sin_phi * sin_psi) / v;
+        dx[MASS] = f.mass_rate;
+        dx[HEAT] = f.heat_rate;
+    }
+
+    /// Position and inertial velocity in planet-fixed Cartesian axes at the
+    /// instant of the state (canonical): `v_I = v_rel + Ω × r` (MODEL.md §6).
+    /// Uses the planet's rotation only when the models are rotating.
+    pub fn position_velocity(&self, x: &[f64; N]) -> ([f64; 3], [f64; 3]) {
+        let (r, lon, lat, v, psi, gamma) = (x[R], x[LON], x[LAT], x[V], x[PSI], x[GAMMA]);
+        let (sl, cl) = lon.sin_cos();
+        let (sp, cp) = lat.sin_cos();
+        let (sh, ch) = psi.sin_cos();
+        let (sg, cg) = gamma.sin_cos();
+        let up = [cp * cl, cp * sl, sp];
+        let east = [-sl, cl, 0.0];
+        let north = [-sp * cl, -sp * sl, cp];
+        let (vu, ve, vn) = (v * sg, v * cg * ch, v * cg * sh);
+        let pos = [r * up[0], r * up[1], r * up[2]];
+        let mut vel = [0.0; 3];
+        for i in 0..3 {
+            vel[i] = vu * up[i] + ve * east[i] + vn * north[i];
+        }
+        // Ω × r with Ω along +z.
+        vel[0] -= self.omega * pos[1];
+        vel[1] += self.omega * pos[0];
+        (pos, vel)
+    }
+}
+
+/// `base^exponent` with the common exponents of heating laws done without
+/// `powf` (exact for them, faster, identical results otherwise).
+#[inline]
+fn pow(base: f64, exponent: f64) -> f64 {
+    if exponent == 0.5 {
+        base.sqrt()
+    } else if exponent == 3.0 {
+        base * base * base
+    } else {
+        base.powf(exponent)
+    }
+}

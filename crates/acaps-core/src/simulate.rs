@@ -1,0 +1,1 @@
+//! One trajectory from an entry state to a terminal event (in progress).

@@ -1,0 +1,64 @@
+//! The vehicle: mass, reference area, aerodynamic coefficients, nose radius,
+//! specific impulse; and the stagnation-point heating law (MODEL.md §2, §6).
+
+/// Aerodynamic coefficients.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Aerodynamics {
+    /// Constant C_L and C_D.
+    Constant { cl: f64, cd: f64 },
+    /// Constant C_L and the drag polar C_D = C_D0 + K C_L² (MODEL.md §2).
+    DragPolar { cl: f64, cd0: f64, k: f64 },
+}
+
+impl Aerodynamics {
+    /// (C_L, C_D). α and Mach are accepted for the table models of a later
+    /// issue; the constant models ignore them.
+    #[inline]
+    pub fn coefficients(&self, _alpha_rad: f64, _mach: Option<f64>) -> (f64, f64) {
+        match *self {
+            Aerodynamics::Constant { cl, cd } => (cl, cd),
+            Aerodynamics::DragPolar { cl, cd0, k } => (cl, cd0 + k * cl * cl),
+        }
+    }
+}
+
+/// The vehicle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Vehicle {
+    pub mass_kg: f64,
+    pub area_m2: f64,
+    pub aerodynamics: Aerodynamics,
+    pub nose_radius_m: f64,
+    pub isp_s: f64,
+}
+
+impl Vehicle {
+    /// Ballistic coefficient β = m / (C_D A), kg/m², at α = 0.
+    pub fn ballistic_coefficient_kg_m2(&self) -> f64 {
+        let (_, cd) = self.aerodynamics.coefficients(0.0, None);
+        self.mass_kg / (cd * self.area_m2)
+    }
+    /// Lift-to-drag ratio at α = 0.
+    pub fn lift_to_drag(&self) -> f64 {
+        let (cl, cd) = self.aerodynamics.coefficients(0.0, None);
+        cl / cd
+    }
+}
+
+/// Stagnation-point convective heating `q̇ = C ρ^N v^M / √R_n` (MODEL.md §6),
+/// C in SI so that q̇ is in W/m². Sutton–Graves is N = 0.5, M = 3.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Heating {
+    pub coefficient: f64,
+    pub density_exponent: f64,
+    pub velocity_exponent: f64,
+}
+
+impl Heating {
+    /// Heat rate, W/m².
+    #[inline]
+    pub fn heat_rate_w_m2(&self, density_kg_m3: f64, speed_m_s: f64, nose_radius_m: f64) -> f64 {
+        self.coefficient * density_kg_m3.powf(self.density_exponent) * speed_m_s.powf(self.velocity_exponent)
+            / nose_radius_m.sqrt()
+    }
+}
