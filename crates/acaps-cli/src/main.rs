@@ -1,2 +1,79 @@
-//! `acaps`: the command-line front end (in progress).
-fn main() {}
+//! `acaps`: the command-line front end of the acaps simulator.
+//!
+//! Thin by design: parse the arguments, call `acaps-core`, print or write.
+//! Errors go to stderr with a non-zero exit code.
+
+mod output;
+mod simulate;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand};
+
+/// Aerocapture and planetary-entry trajectory simulator.
+///
+/// Units are SI at every interface (m, s, kg, N, W/cm² for heat rate);
+/// angles are degrees; heading is the azimuth, clockwise from north; bank
+/// 0° is lift up, 180° lift down, positive banks turn left.
+#[derive(Debug, Parser)]
+#[command(name = "acaps", version, about, long_about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Fly one trajectory of a mission file and print the pre-flight inputs
+    /// and the results summary.
+    Simulate(SimulateArgs),
+}
+
+/// Options that override the mission file for quick studies.
+#[derive(Debug, Clone, Args)]
+pub struct Overrides {
+    /// Fidelity degree 1–5 (1–2 exponential density, 3–5 table; 4 adds J2,
+    /// 5 J3; 1 is non-rotating).
+    #[arg(long, value_name = "DEGREE")]
+    pub fidelity: Option<u8>,
+    /// Entry flight-path angle, degrees (negative: descending).
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
+    pub gamma_deg: Option<f64>,
+    /// Constant bank angle, degrees (0 lift up, 180 lift down); replaces the
+    /// mission's guidance, keeping its angle of attack and thrust.
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
+    pub bank_deg: Option<f64>,
+    /// Time limit of the run, s.
+    #[arg(long, value_name = "S")]
+    pub duration_s: Option<f64>,
+}
+
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    /// Mission file (TOML; see docs/mission-format.md).
+    pub mission: PathBuf,
+    #[command(flatten)]
+    pub overrides: Overrides,
+    /// Write every output variable at every output step to FILE (CSV, a
+    /// header row of names carrying units; written atomically).
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// Print the results summary as JSON instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Simulate(args) => simulate::run(&args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,1 +1,0 @@
-//! One trajectory from an entry state to a terminal event (in progress).

@@ -1,0 +1,501 @@
+//! One trajectory from an entry state to a terminal event.
+//!
+//! The run ends at the first of: atmospheric exit (climbing through the
+//! interface altitude, which can only happen after the minimum altitude),
+//! surface impact (altitude 0), the time limit (ACAPS `tsim`), or an error
+//! (a singular state, MODEL.md §8, leaving the atmosphere table's range, or
+//! an integrator failure). Outputs are sampled from the dense output on the
+//! user's step; the extremes are located exactly: minimum altitude where
+//! γ crosses zero upward (event on the dense output), peak heat rate and
+//! peak g-load by Brent maximisation on the dense output of the two steps
+//! around their discrete maximum.
+
+mod extremum;
+mod output;
+mod summary;
+
+pub use output::{column_names, write_csv, Column, Sample, COLUMNS};
+pub use summary::{FinalState, RunStats, Summary, Termination};
+
+use std::time::Instant;
+
+use thiserror::Error;
+
+use crate::dynamics::{Dynamics, GAMMA, LAT, N, R, V};
+use crate::guidance::{
+    Command, ConstantGuidance, Guidance, GuidanceDerived, GuidanceInput, GuidanceRate, ScheduledGuidance,
+};
+use crate::integrator::{find_root, Dopri5, IntegratorError, OdeSystem, Options};
+use crate::mission::{GuidanceSpec, Mission, MissionError};
+use crate::STANDARD_GRAVITY_M_S2;
+use extremum::PeakTracker;
+
+/// Why a trajectory could not be flown to a terminal event.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum SimulationError {
+    /// The mission is invalid.
+    #[error(transparent)]
+    Mission(#[from] MissionError),
+    /// The state reached a singularity of the equations of motion (MODEL.md §8).
+    #[error("singular state at t = {time_s:.3} s: {what} (altitude {altitude_m:.1} m, latitude {latitude_deg:.6} deg, speed {speed_m_s:.3} m/s, flight-path angle {flight_path_angle_deg:.6} deg); the equations of motion are undefined there (MODEL.md §8)")]
+    Singular {
+        time_s: f64,
+        what: &'static str,
+        altitude_m: f64,
+        latitude_deg: f64,
+        speed_m_s: f64,
+        flight_path_angle_deg: f64,
+    },
+    /// The vehicle descended below the bottom of the atmosphere table.
+    #[error("at t = {time_s:.3} s the vehicle is below the lowest altitude of the atmosphere table ({lower_limit_m} m); extend the table or use one that starts at the surface")]
+    BelowAtmosphere { time_s: f64, lower_limit_m: f64 },
+    /// The integrator failed.
+    #[error("integration failed at t = {time_s:.3} s (altitude {altitude_m:.1} m, speed {speed_m_s:.3} m/s): {source}")]
+    Integrator {
+        time_s: f64,
+        altitude_m: f64,
+        speed_m_s: f64,
+        #[source]
+        source: IntegratorError,
+    },
+}
+
+/// What to record besides the summary.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SimulateOptions {
+    /// Sample the outputs on the mission's output step (false: summary only,
+    /// the fast path of design searches).
+    pub samples: bool,
+}
+
+impl Default for SimulateOptions {
+    fn default() -> Self {
+        Self { samples: true }
+    }
+}
+
+/// A flown trajectory.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trajectory {
+    /// Outputs at every output step from entry, then at the final time.
+    pub samples: Vec<Sample>,
+    pub summary: Summary,
+}
+
+impl Trajectory {
+    /// Writes the samples as CSV (see [`write_csv`]).
+    pub fn write_csv<W: std::io::Write>(&self, w: W) -> std::io::Result<()> {
+        write_csv(w, &self.samples)
+    }
+}
+
+/// Flies `mission` with its own guidance, recording samples.
+///
+/// ```no_run
+/// let mission = acaps_core::mission::Mission::from_file("missions/mars2007.toml")?;
+/// let t = acaps_core::simulate::simulate(&mission)?;
+/// println!("{:?} after {:.1} s", t.summary.termination, t.summary.final_state.time_s);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn simulate(mission: &Mission) -> Result<Trajectory, SimulationError> {
+    simulate_with_options(mission, &SimulateOptions::default())
+}
+
+/// Flies `mission` with its own guidance.
+pub fn simulate_with_options(mission: &Mission, options: &SimulateOptions) -> Result<Trajectory, SimulationError> {
+    let mut law = guidance_law(&mission.guidance);
+    simulate_with_guidance(mission, law.as_mut(), options)
+}
+
+/// The open-loop guidance law a mission file describes.
+pub fn guidance_law(spec: &GuidanceSpec) -> Box<dyn Guidance> {
+    match spec {
+        GuidanceSpec::Constant(c) => Box::new(ConstantGuidance(*c)),
+        GuidanceSpec::Schedule(s) => Box::new(ScheduledGuidance::clone(s)),
+    }
+}
+
+/// The canonical equations of `mission` (its models, atmosphere, vehicle).
+pub fn dynamics(mission: &Mission) -> Result<Dynamics, SimulationError> {
+    let atmosphere = mission.atmosphere()?;
+    // ρ_ref (MODEL.md §5): the exponential model's ρ₀ when it is positive
+    // (keeps ρ̄ near 1 at the surface); 1 kg/m³ for a vacuum mission.
+    let rho0 = mission.exponential.density_kg_m3;
+    let reference_density = if rho0 > 0.0 { rho0 } else { 1.0 };
+    Ok(Dynamics::new(&mission.planet, atmosphere, reference_density, &mission.vehicle, mission.heating, mission.simulation.models))
+}
+
+/// Flies `mission` with the guidance law `guidance`.
+pub fn simulate_with_guidance(
+    mission: &Mission,
+    guidance: &mut dyn Guidance,
+    options: &SimulateOptions,
+) -> Result<Trajectory, SimulationError> {
+    let started = Instant::now();
+    let dynamics = dynamics(mission)?;
+    let mut flight = Flight::new(mission, &dynamics, guidance, options)?;
+    flight.run()?;
+    Ok(flight.finish(started))
+}
+
+/// The ODE system the integrator sees: dynamics plus the guidance law.
+struct System<'a> {
+    dynamics: &'a Dynamics,
+    guidance: &'a mut dyn Guidance,
+    /// The held command of a periodic law (None for continuous laws).
+    held: Option<Command>,
+    /// Canonical time unit, s.
+    time_s: f64,
+}
+
+impl System<'_> {
+    /// The command in force at canonical time `t` and state `x`.
+    #[inline]
+    fn command(&mut self, t: f64, x: &[f64; N]) -> Command {
+        match self.held {
+            Some(c) => c,
+            None => {
+                let state = self.dynamics.flight_state(x);
+                self.guidance.command(&GuidanceInput { time_s: t * self.time_s, state: &state, derived: None })
+            }
+        }
+    }
+}
+
+impl OdeSystem<N> for System<'_> {
+    #[inline]
+    fn rhs(&mut self, t: f64, x: &[f64; N], dx: &mut [f64; N]) {
+        let command = self.command(t, x);
+        self.dynamics.rhs(x, &command, dx);
+    }
+}
+
+/// Root-finding tolerance for events, canonical time (~1e-9 s for Mars).
+const EVENT_T_TOL: f64 = 1e-12;
+/// Tolerance of the peak searches, canonical time: the peaks are flat, so a
+/// time error δt changes the peak value by O(δt²); 1e-9 (~1 µs) is far more
+/// than enough.
+const PEAK_T_TOL: f64 = 1e-9;
+/// |cos φ|, |cos γ| and v̄ below which the state is singular (MODEL.md §8):
+/// within ~0.00006° of the pole or of vertical flight, or below ~4 mm/s.
+const SINGULAR: f64 = 1e-6;
+
+/// One flight in progress.
+struct Flight<'a> {
+    system: System<'a>,
+    integ: Dopri5<N>,
+    samples_on: bool,
+    output_step: f64,
+    next_output: f64,
+    t_end: f64,
+    /// Stop times: schedule breakpoints or guidance ticks (canonical), ascending.
+    stops: Vec<f64>,
+    next_stop: usize,
+    periodic: Option<f64>,
+    r_interface: f64,
+    r_surface: f64,
+    r_table_bottom: Option<f64>,
+    samples: Vec<Sample>,
+    min_altitude: (f64, f64),
+    heat: PeakTracker<N>,
+    g_load: PeakTracker<N>,
+    termination: Option<Termination>,
+    final_tx: Option<(f64, [f64; N])>,
+    x0: [f64; N],
+}
+
+impl<'a> Flight<'a> {
+    fn new(
+        mission: &Mission,
+        dynamics: &'a Dynamics,
+        guidance: &'a mut dyn Guidance,
+        options: &SimulateOptions,
+    ) -> Result<Self, SimulationError> {
+        let sim = &mission.simulation;
+        let e = &mission.entry;
+        let scales = *dynamics.scales();
+        let tau = scales.time_s;
+        let x0 = dynamics.canonical_state(
+            e.altitude_m,
+            e.longitude_deg.to_radians(),
+            e.latitude_deg.to_radians(),
+            e.speed_m_s,
+            (90.0 - e.heading_deg).to_radians(),
+            e.flight_path_angle_deg.to_radians(),
+        );
+        let t_end = sim.duration_s / tau;
+        let rate = guidance.rate();
+        let mut stops: Vec<f64> = match rate {
+            GuidanceRate::Continuous => guidance.breakpoints_s().iter().map(|t| t / tau).collect(),
+            GuidanceRate::Periodic { period_s } => {
+                let n = (sim.duration_s / period_s).ceil() as usize;
+                (1..=n).map(|k| k as f64 * period_s / tau).collect()
+            }
+        };
+        stops.retain(|&t| t > 0.0 && t < t_end);
+        let periodic = match rate {
+            GuidanceRate::Periodic { period_s } => Some(period_s),
+            GuidanceRate::Continuous => None,
+        };
+        let mut system = System { dynamics, guidance, held: None, time_s: tau };
+        if periodic.is_some() {
+            system.held = Some(periodic_command(&mut system, 0.0, &x0, &Command::default()));
+        }
+        // atol = rtol on every component: the canonical state is O(1).
+        let mut options_i = Options::uniform(sim.rtol, sim.rtol);
+        options_i.max_steps = 1_000_000;
+        let integ = Dopri5::new(&mut system, 0.0, x0, t_end, options_i)
+            .map_err(|source| integrator_error(dynamics, 0.0, &x0, source))?;
+        let length = scales.length_m;
+        let radius = length; // R̄ = 1
+        let atm_bottom = dynamics.atmosphere().lower_limit_m();
+        let command0 = system.command(0.0, &x0);
+        let s0 = output::sample(dynamics, 0.0, &x0, &command0);
+        let mut flight = Self {
+            integ,
+            samples_on: options.samples,
+            output_step: sim.output_step_s / tau,
+            next_output: 0.0,
+            t_end,
+            stops,
+            next_stop: 0,
+            periodic,
+            r_interface: (radius + sim.interface_altitude_m) / length,
+            r_surface: 1.0,
+            r_table_bottom: atm_bottom.map(|h| (radius + h) / length),
+            samples: Vec::new(),
+            min_altitude: (0.0, s0.altitude_m),
+            heat: PeakTracker::new(0.0, s0.heat_rate_w_cm2),
+            g_load: PeakTracker::new(0.0, s0.g_load),
+            termination: None,
+            final_tx: None,
+            x0,
+            system,
+        };
+        if flight.samples_on {
+            flight.samples.push(s0);
+            flight.next_output = flight.output_step;
+        }
+        check_singular(dynamics, 0.0, &x0)?;
+        Ok(flight)
+    }
+
+    fn run(&mut self) -> Result<(), SimulationError> {
+        while self.termination.is_none() {
+            let t_stop = self.stops.get(self.next_stop).copied().unwrap_or(self.t_end).min(self.t_end);
+            let x_before = *self.integ.x();
+            if let Err(source) = self.integ.step(&mut self.system, t_stop) {
+                let t = self.integ.t();
+                check_singular(self.system.dynamics, t, &x_before)?;
+                return Err(integrator_error(self.system.dynamics, t, &x_before, source));
+            }
+            self.after_step()?;
+            let t = self.integ.t();
+            if self.termination.is_none() {
+                if t >= self.t_end {
+                    self.termination = Some(Termination::TimeLimit);
+                } else if self.stops.get(self.next_stop) == Some(&t) {
+                    self.next_stop += 1;
+                    if self.periodic.is_some() {
+                        let x = *self.integ.x();
+                        let held = self.system.held.unwrap_or_default();
+                        self.system.held = Some(periodic_command(&mut self.system, t, &x, &held));
+                        let dynamics = self.system.dynamics;
+                        self.integ
+                            .restart(&mut self.system, t, x)
+                            .map_err(|source| integrator_error(dynamics, t, &x, source))?;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Events, outputs and extremes of the step just accepted.
+    fn after_step(&mut self) -> Result<(), SimulationError> {
+        let seg = self.integ.segment();
+        let t1 = self.integ.t();
+        let (xa, xb) = (*self.integ.x_prev(), *self.integ.x());
+
+        // Terminal events: exit (r rising through the interface), impact
+        // (r falling through the surface), leaving the table's range.
+        let mut cut: Option<(f64, Termination)> = None;
+        let mut below_table = None;
+        let crossing = |level: f64, rising: bool| -> Option<f64> {
+            let (ga, gb) = (xa[R] - level, xb[R] - level);
+            let crosses = if rising { ga < 0.0 && gb >= 0.0 } else { ga > 0.0 && gb <= 0.0 };
+            crosses.then(|| find_root(&seg, &|_t, x: &[f64; N]| x[R] - level, ga, gb, EVENT_T_TOL))
+        };
+        if let Some(t) = crossing(self.r_interface, true) {
+            cut = Some((t, Termination::AtmosphericExit));
+        }
+        if let Some(t) = crossing(self.r_surface, false) {
+            if cut.is_none_or(|(tc, _)| t < tc) {
+                cut = Some((t, Termination::SurfaceImpact));
+            }
+        }
+        if let Some(level) = self.r_table_bottom {
+            if let Some(t) = crossing(level, false) {
+                if cut.is_none_or(|(tc, _)| t < tc) {
+                    below_table = Some(t);
+                }
+            }
+        }
+        if let Some(t) = below_table {
+            return Err(SimulationError::BelowAtmosphere {
+                time_s: t * self.system.time_s,
+                lower_limit_m: self.system.dynamics.atmosphere().lower_limit_m().unwrap_or(0.0),
+            });
+        }
+        let t_cut = cut.map_or(t1, |(t, _)| t);
+        let x_cut = if cut.is_some() { seg.eval(t_cut) } else { xb };
+        let dynamics = self.system.dynamics;
+
+        // Minimum altitude: γ crossing zero upward (MODEL.md §9 needs it).
+        if xa[GAMMA] < 0.0 && xb[GAMMA] >= 0.0 {
+            let t = find_root(&seg, &|_t, x: &[f64; N]| x[GAMMA], xa[GAMMA], xb[GAMMA], EVENT_T_TOL);
+            if t <= t_cut {
+                let h = dynamics.altitude_m(&seg.eval(t));
+                if h < self.min_altitude.1 {
+                    self.min_altitude = (t, h);
+                }
+            }
+        }
+        let h_end = dynamics.altitude_m(&x_cut);
+        if h_end < self.min_altitude.1 {
+            self.min_altitude = (t_cut, h_end);
+        }
+
+        // Samples on the output grid, then the final one.
+        if self.samples_on {
+            while self.next_output <= t_cut * (1.0 + 1e-14) && self.next_output <= self.t_end {
+                let t = self.next_output.min(t_cut);
+                let x = seg.eval(t);
+                let c = self.system.command(t, &x);
+                self.samples.push(output::sample(dynamics, t, &x, &c));
+                self.next_output += self.output_step;
+            }
+        }
+
+        // Peaks of heat rate and g-load.
+        let system = &mut self.system;
+        let heat = |_t: f64, x: &[f64; N]| -> f64 {
+            dynamics.forces(x, &Command::default()).heat_rate
+        };
+        let f_end = heat(t_cut, &x_cut);
+        self.heat.push(seg, t_cut, f_end, PEAK_T_TOL, heat);
+        let mut g = |t: f64, x: &[f64; N]| -> f64 {
+            let c = system.command(t, x);
+            let f = dynamics.forces(x, &c);
+            (f.a_s * f.a_s + f.a_n * f.a_n + f.a_w * f.a_w).sqrt()
+        };
+        let g_end = g(t_cut, &x_cut);
+        self.g_load.push(seg, t_cut, g_end, PEAK_T_TOL, g);
+
+        if let Some((t, reason)) = cut {
+            self.termination = Some(reason);
+            self.finish_at(t, x_cut);
+        } else {
+            check_singular(dynamics, t1, &xb)?;
+            if t1 >= self.t_end {
+                self.finish_at(t1, xb);
+            }
+        }
+        Ok(())
+    }
+
+    /// Records the final sample at (t, x) if it is not already the last one.
+    fn finish_at(&mut self, t: f64, x: [f64; N]) {
+        if self.samples_on {
+            let t_s = t * self.system.time_s;
+            if self.samples.last().is_none_or(|s| (s.time_s - t_s).abs() > 1e-9 * t_s.max(1.0)) {
+                let c = self.system.command(t, &x);
+                self.samples.push(output::sample(self.system.dynamics, t, &x, &c));
+            }
+        }
+        self.final_tx = Some((t, x));
+    }
+
+    fn finish(self, started: Instant) -> Trajectory {
+        let d = self.system.dynamics;
+        let s = d.scales();
+        let (t, x) = self.final_tx.unwrap_or((self.integ.t(), *self.integ.x()));
+        let fs = d.flight_state(&x);
+        let stats = self.integ.stats();
+        let to_g = s.acceleration_m_s2() / STANDARD_GRAVITY_M_S2;
+        let summary = Summary {
+            termination: self.termination.unwrap_or(Termination::TimeLimit),
+            min_altitude_m: self.min_altitude.1,
+            time_of_min_altitude_s: self.min_altitude.0 * s.time_s,
+            max_g_load: self.g_load.best.1 * to_g,
+            time_of_max_g_load_s: self.g_load.best.0 * s.time_s,
+            max_heat_rate_w_cm2: self.heat.best.1 * s.heat_rate_w_m2 * 1e-4,
+            time_of_max_heat_rate_s: self.heat.best.0 * s.time_s,
+            heat_load_j_cm2: x[crate::dynamics::HEAT] * s.heat_load_j_m2 * 1e-4,
+            delta_v_m_s: (self.x0[V] - x[V]) * s.speed_m_s,
+            final_state: FinalState {
+                time_s: t * s.time_s,
+                altitude_m: fs.altitude_m,
+                latitude_deg: fs.latitude_rad.to_degrees(),
+                longitude_deg: output::wrap_deg(fs.longitude_rad.to_degrees()),
+                speed_m_s: fs.speed_m_s,
+                flight_path_angle_deg: fs.flight_path_angle_rad.to_degrees(),
+                heading_deg: output::wrap_deg(90.0 - fs.heading_rad.to_degrees()),
+                mass_kg: fs.mass_kg,
+            },
+            stats: RunStats {
+                rhs_evaluations: stats.rhs_evaluations,
+                steps_accepted: stats.steps_accepted,
+                steps_rejected: stats.steps_rejected,
+                wall_time_s: started.elapsed().as_secs_f64(),
+            },
+        };
+        Trajectory { samples: self.samples, summary }
+    }
+}
+
+/// Calls a periodic law at (t, x) with the derived quantities computed under
+/// the command `held` before the tick.
+fn periodic_command(system: &mut System<'_>, t: f64, x: &[f64; N], held: &Command) -> Command {
+    let d = system.dynamics;
+    let s = d.scales();
+    let state = d.flight_state(x);
+    let f = d.forces(x, held);
+    let (_, vel) = d.position_velocity(x);
+    let derived = GuidanceDerived {
+        density_kg_m3: f.density_kg_m3,
+        dynamic_pressure_pa: 0.5 * f.density_kg_m3 * state.speed_m_s * state.speed_m_s,
+        g_load: (f.a_s * f.a_s + f.a_n * f.a_n + f.a_w * f.a_w).sqrt() * s.acceleration_m_s2() / STANDARD_GRAVITY_M_S2,
+        heat_rate_w_m2: f.heat_rate * s.heat_rate_w_m2,
+        inertial_speed_m_s: (vel[0] * vel[0] + vel[1] * vel[1] + vel[2] * vel[2]).sqrt() * s.speed_m_s,
+    };
+    system.guidance.command(&GuidanceInput { time_s: t * system.time_s, state: &state, derived: Some(&derived) })
+}
+
+/// An error if `x` is at a singularity of the equations (MODEL.md §8).
+fn check_singular(dynamics: &Dynamics, t: f64, x: &[f64; N]) -> Result<(), SimulationError> {
+    let what = if x[LAT].cos().abs() < SINGULAR {
+        "at a pole"
+    } else if x[GAMMA].cos().abs() < SINGULAR {
+        "flight-path angle at ±90 deg (vertical flight)"
+    } else if x[V].abs() < SINGULAR {
+        "speed relative to the planet is zero"
+    } else {
+        return Ok(());
+    };
+    let s = dynamics.flight_state(x);
+    Err(SimulationError::Singular {
+        time_s: t * dynamics.scales().time_s,
+        what,
+        altitude_m: s.altitude_m,
+        latitude_deg: s.latitude_rad.to_degrees(),
+        speed_m_s: s.speed_m_s,
+        flight_path_angle_deg: s.flight_path_angle_rad.to_degrees(),
+    })
+}
+
+fn integrator_error(dynamics: &Dynamics, t: f64, x: &[f64; N], source: IntegratorError) -> SimulationError {
+    let s = dynamics.flight_state(x);
+    SimulationError::Integrator { time_s: t * dynamics.scales().time_s, altitude_m: s.altitude_m, speed_m_s: s.speed_m_s, source }
+}

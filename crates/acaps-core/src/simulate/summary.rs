@@ -1,0 +1,72 @@
+//! The results summary of one trajectory.
+
+use serde::Serialize;
+
+/// Why a trajectory ended (errors are `SimulationError`s instead).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+#[non_exhaustive]
+pub enum Termination {
+    /// Climbed back through the interface altitude after the minimum.
+    AtmosphericExit,
+    /// Reached altitude 0.
+    SurfaceImpact,
+    /// Reached the mission's duration (ACAPS `tsim`) still in flight.
+    TimeLimit,
+}
+
+impl Termination {
+    /// Lower-case words, e.g. "atmospheric exit".
+    pub fn describe(&self) -> &'static str {
+        match self {
+            Termination::AtmosphericExit => "atmospheric exit",
+            Termination::SurfaceImpact => "surface impact",
+            Termination::TimeLimit => "time limit",
+        }
+    }
+}
+
+/// The state at the end of the run (SI, degrees, heading as azimuth).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FinalState {
+    pub time_s: f64,
+    pub altitude_m: f64,
+    pub latitude_deg: f64,
+    pub longitude_deg: f64,
+    pub speed_m_s: f64,
+    pub flight_path_angle_deg: f64,
+    pub heading_deg: f64,
+    pub mass_kg: f64,
+}
+
+/// Work done by the run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RunStats {
+    pub rhs_evaluations: usize,
+    pub steps_accepted: usize,
+    pub steps_rejected: usize,
+    /// Wall-clock time of the whole run (set-up, integration, outputs), s.
+    pub wall_time_s: f64,
+}
+
+/// The results summary (the keys of `acaps simulate --json`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Summary {
+    pub termination: Termination,
+    /// Lowest altitude (at γ = 0 upward, or at the end), m, and when, s.
+    pub min_altitude_m: f64,
+    pub time_of_min_altitude_s: f64,
+    /// Peak non-gravitational acceleration, g₀, and when, s.
+    pub max_g_load: f64,
+    pub time_of_max_g_load_s: f64,
+    /// Peak stagnation heat rate, W/cm², and when, s.
+    pub max_heat_rate_w_cm2: f64,
+    pub time_of_max_heat_rate_s: f64,
+    /// Heat load at the end, J/cm².
+    pub heat_load_j_cm2: f64,
+    /// Entry speed minus final speed (relative to the planet), m/s.
+    pub delta_v_m_s: f64,
+    #[serde(rename = "final")]
+    pub final_state: FinalState,
+    pub stats: RunStats,
+}
