@@ -1,0 +1,198 @@
+//! Two-body orbit from an inertial state (Vallado, *Fundamentals of
+//! Astrodynamics and Applications*, algorithm RV2COE), and the orbit after
+//! atmospheric exit (MODEL.md §9 "Orbit").
+//!
+//! Vectors are `[f64; 3]` in any consistent units with the matching μ.
+
+use std::f64::consts::{PI, TAU};
+
+use serde::Serialize;
+
+/// Conic type of a two-body trajectory.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ConicType {
+    Circular,
+    Elliptic,
+    Parabolic,
+    Hyperbolic,
+}
+
+/// Eccentricity within this of 0 is circular and within this of 1
+/// parabolic: 1e-9 is 10⁶ times the rounding error of e computed from a
+/// state of 16 significant digits, and far below any physical distinction.
+pub const CONIC_TOLERANCE: f64 = 1e-9;
+
+/// Classical orbital elements (radians, the units of the input).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Elements {
+    pub conic: ConicType,
+    /// Semi-major axis (negative for hyperbolas, infinite for parabolas).
+    pub semi_major_axis: f64,
+    pub eccentricity: f64,
+    pub inclination: f64,
+    /// Right ascension of the ascending node (0 for equatorial orbits).
+    pub raan: f64,
+    /// Argument of periapsis (for equatorial orbits: longitude of periapsis;
+    /// 0 for circular orbits).
+    pub arg_periapsis: f64,
+    /// True anomaly (for circular orbits: argument of latitude, or true
+    /// longitude if also equatorial), in [0, 2π).
+    pub true_anomaly: f64,
+    /// Specific orbital energy v²/2 − μ/r.
+    pub energy: f64,
+    /// Specific angular momentum vector r × v.
+    pub angular_momentum: [f64; 3],
+    /// Eccentricity vector.
+    pub eccentricity_vector: [f64; 3],
+    /// Semi-latus rectum p = h²/μ.
+    pub semi_latus_rectum: f64,
+}
+
+impl Elements {
+    /// Periapsis radius p / (1 + e).
+    pub fn periapsis_radius(&self) -> f64 {
+        self.semi_latus_rectum / (1.0 + self.eccentricity)
+    }
+    /// Apoapsis radius a (1 + e) for closed orbits, `None` otherwise.
+    pub fn apoapsis_radius(&self) -> Option<f64> {
+        matches!(self.conic, ConicType::Circular | ConicType::Elliptic)
+            .then(|| self.semi_major_axis * (1.0 + self.eccentricity))
+    }
+    /// Period 2π √(a³/μ) for closed orbits.
+    pub fn period(&self, mu: f64) -> Option<f64> {
+        self.apoapsis_radius().map(|_| TAU * (self.semi_major_axis.powi(3) / mu).sqrt())
+    }
+    /// Time from the current point to the next apoapsis passage (closed
+    /// orbits), from Kepler's equation.
+    pub fn time_to_apoapsis(&self, mu: f64) -> Option<f64> {
+        let period = self.period(mu)?;
+        let e = self.eccentricity;
+        let nu = self.true_anomaly;
+        // Eccentric anomaly from the true anomaly (half-angle form, valid on
+        // the whole circle with atan2).
+        let ecc_anomaly = 2.0 * ((1.0 - e).sqrt() * (0.5 * nu).sin()).atan2((1.0 + e).sqrt() * (0.5 * nu).cos());
+        let mean_anomaly = (ecc_anomaly - e * ecc_anomaly.sin()).rem_euclid(TAU);
+        Some(((PI - mean_anomaly).rem_euclid(TAU)) / TAU * period)
+    }
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+}
+fn norm(a: [f64; 3]) -> f64 {
+    dot(a, a).sqrt()
+}
+/// Angle between two vectors in [0, π], robust near 0 and π.
+fn angle(a: [f64; 3], b: [f64; 3]) -> f64 {
+    norm(cross(a, b)).atan2(dot(a, b))
+}
+
+/// The classical elements of the state (r, v) about a body of parameter μ.
+///
+/// ```
+/// use acaps_core::design::orbit::{elements, ConicType};
+/// // Circular equatorial orbit of radius 1 (μ = 1): speed 1.
+/// let el = elements([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], 1.0);
+/// assert_eq!(el.conic, ConicType::Circular);
+/// assert!((el.semi_major_axis - 1.0).abs() < 1e-15);
+/// ```
+pub fn elements(r: [f64; 3], v: [f64; 3], mu: f64) -> Elements {
+    let rn = norm(r);
+    let h = cross(r, v);
+    let hn = norm(h);
+    let vxh = cross(v, h);
+    let e_vec = [vxh[0] / mu - r[0] / rn, vxh[1] / mu - r[1] / rn, vxh[2] / mu - r[2] / rn];
+    let e = norm(e_vec);
+    let energy = 0.5 * dot(v, v) - mu / rn;
+    let conic = if e < CONIC_TOLERANCE {
+        ConicType::Circular
+    } else if (e - 1.0).abs() < CONIC_TOLERANCE {
+        ConicType::Parabolic
+    } else if e < 1.0 {
+        ConicType::Elliptic
+    } else {
+        ConicType::Hyperbolic
+    };
+    let semi_major_axis = if conic == ConicType::Parabolic { f64::INFINITY } else { -mu / (2.0 * energy) };
+    let inclination = (h[2] / hn).clamp(-1.0, 1.0).acos();
+    // Node vector n = ẑ × h.
+    let node = [-h[1], h[0], 0.0];
+    let nn = norm(node);
+    let equatorial = nn < CONIC_TOLERANCE * hn;
+    let raan = if equatorial { 0.0 } else { node[1].atan2(node[0]).rem_euclid(TAU) };
+    let circular = conic == ConicType::Circular;
+    // Reference direction in the orbit plane from which ω and ν are measured.
+    let reference = if equatorial { [1.0, 0.0, 0.0] } else { node };
+    let signed = |from: [f64; 3], to: [f64; 3]| -> f64 {
+        // Angle from `from` to `to`, positive in the sense of h.
+        let a = angle(from, to);
+        if dot(cross(from, to), h) < 0.0 { TAU - a } else { a }
+    };
+    let (arg_periapsis, true_anomaly) = if circular {
+        (0.0, signed(reference, r).rem_euclid(TAU))
+    } else {
+        (signed(reference, e_vec).rem_euclid(TAU), signed(e_vec, r).rem_euclid(TAU))
+    };
+    Elements {
+        conic,
+        semi_major_axis,
+        eccentricity: e,
+        inclination,
+        raan,
+        arg_periapsis,
+        true_anomaly,
+        energy,
+        angular_momentum: h,
+        eccentricity_vector: e_vec,
+        semi_latus_rectum: hn * hn / mu,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Vallado (1997) Example 2-5: r = (6524.834, 6862.875, 6448.296) km,
+    /// v = (4.901327, 5.533756, −1.976341) km/s, μ = 398 600.4418 km³/s²
+    /// gives p = 11 067.790 km, a = 36 127.343 km, e = 0.832853,
+    /// i = 87.870°, Ω = 227.89°, ω = 53.38°, ν = 92.335°.
+    #[test]
+    fn vallado_example_2_5() {
+        let el = elements([6524.834, 6862.875, 6448.296], [4.901327, 5.533756, -1.976341], 398_600.4418);
+        assert_eq!(el.conic, ConicType::Elliptic);
+        // Vallado prints 3 decimals (km) and 6 (e); angles to 0.01° or 0.001°.
+        assert!((el.semi_latus_rectum - 11_067.790).abs() < 2e-3, "p {}", el.semi_latus_rectum);
+        assert!((el.semi_major_axis - 36_127.343).abs() < 2e-2, "a {}", el.semi_major_axis);
+        assert!((el.eccentricity - 0.832853).abs() < 1e-6);
+        assert!((el.inclination.to_degrees() - 87.870).abs() < 1e-3);
+        assert!((el.raan.to_degrees() - 227.89).abs() < 1e-2);
+        assert!((el.arg_periapsis.to_degrees() - 53.38).abs() < 1e-2);
+        assert!((el.true_anomaly.to_degrees() - 92.335).abs() < 1e-3);
+    }
+
+    #[test]
+    fn conic_types_from_speed_at_unit_radius() {
+        // μ = 1, r = 1: circular speed 1, escape speed √2.
+        let kind = |v: f64| elements([1.0, 0.0, 0.0], [0.0, v, 0.0], 1.0).conic;
+        assert_eq!(kind(1.0), ConicType::Circular);
+        assert_eq!(kind(1.2), ConicType::Elliptic);
+        assert_eq!(kind(2f64.sqrt()), ConicType::Parabolic);
+        assert_eq!(kind(1.5), ConicType::Hyperbolic);
+        assert!(elements([1.0, 0.0, 0.0], [0.0, 1.5, 0.0], 1.0).energy > 0.0);
+        assert!(elements([1.0, 0.0, 0.0], [0.0, 1.2, 0.0], 1.0).energy < 0.0);
+    }
+
+    #[test]
+    fn time_to_apoapsis_from_periapsis_is_half_a_period() {
+        // At periapsis of an ellipse (ν = 0), apoapsis is half a period away.
+        let el = elements([1.0, 0.0, 0.0], [0.0, 1.2, 0.0], 1.0);
+        let period = el.period(1.0).unwrap();
+        assert!((el.time_to_apoapsis(1.0).unwrap() - 0.5 * period).abs() < 1e-12 * period);
+        // Vis-viva: v² = μ(2/r − 1/a).
+        assert!((1.44 - (2.0 - 1.0 / el.semi_major_axis)).abs() < 1e-14);
+    }
+}
