@@ -1,29 +1,86 @@
 //! Tabulated atmosphere: density log-linear between shells, other columns
 //! linear (MODEL.md §4), the CSV format of `data/atmospheres/`, and the
 //! built-in tables.
+//!
+//! Behaviour outside the table (MODEL.md §4):
+//! - above the top shell, density continues with the top shell's scale height
+//!   `H = Δh / ln(ρ_i/ρ_{i+1})` (log-linear extrapolation of the last shell);
+//!   temperature, pressure and speed of sound hold their top values;
+//! - below the bottom shell, density is extrapolated with the bottom shell's
+//!   slope and the other columns hold their bottom values. This only matters
+//!   for a table that starts at or below 0 m (then [`Table::lower_limit_m`] is
+//!   `None`, and the extrapolation covers terrain below the reference sphere);
+//!   for a table that starts above 0 m the simulation stops with an error below
+//!   [`Table::lower_limit_m`], so the extrapolated values are never flown.
 
 use super::{AtmosphereError, AtmosphereSample};
 
 /// Names of the built-in tables (embedded from `data/atmospheres/`).
 pub const BUILTIN_TABLES: &[&str] = &["mars-gram-mean"];
 
+/// Mars-GRAM 2010 mean profile, embedded so an installed binary needs no data files.
+const MARS_GRAM_MEAN_CSV: &str = include_str!("../../../../data/atmospheres/mars-gram-mean.csv");
+
 /// The built-in table called `name`.
+///
+/// ```
+/// let t = acaps_core::atmosphere::builtin_table("mars-gram-mean").unwrap();
+/// assert_eq!(t.density(0.0), 1.319e-2);
+/// assert!(acaps_core::atmosphere::builtin_table("venus-vira").is_none());
+/// ```
 pub fn builtin_table(name: &str) -> Option<Table> {
-    let _ = name;
-    todo!()
+    let text = match name {
+        "mars-gram-mean" => MARS_GRAM_MEAN_CSV,
+        _ => return None,
+    };
+    // The embedded text is tested (tests::builtin_tables_parse), so this is `Some`.
+    Table::from_csv_str(name, text).ok()
 }
+
+/// Column names recognised in a CSV header.
+const ALLOWED_COLUMNS: &[&str] =
+    &["altitude_km", "altitude_m", "density_kg_m3", "temperature_k", "pressure_pa", "speed_of_sound_m_s"];
 
 /// A tabulated atmosphere.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table {
     /// Built-in name or file path; used in messages.
     pub name: String,
-    _todo: (),
+    /// Shell altitudes, m, strictly increasing, at least two.
+    altitudes_m: Vec<f64>,
+    /// ln ρ at each shell.
+    ln_density: Vec<f64>,
+    /// d(ln ρ)/dh of each shell `[h_i, h_{i+1}]` (= −1/H_i), 1/m; one fewer than shells.
+    ln_density_slope: Vec<f64>,
+    /// Densities as given, kg/m³ (returned exactly at the nodes).
+    densities_kg_m3: Vec<f64>,
+    temperatures_k: Option<Vec<f64>>,
+    pressures_pa: Option<Vec<f64>>,
+    speeds_of_sound_m_s: Option<Vec<f64>>,
+}
+
+/// Where an altitude falls: shell index `k` (0 ≤ k ≤ n − 2) and the offset
+/// from the shell's bottom, m.
+#[derive(Clone, Copy)]
+struct Position {
+    shell: usize,
+    offset_m: f64,
+    /// Linear weight of the upper shell for the non-density columns, clamped
+    /// to [0, 1] so they hold their end values outside the table.
+    weight: f64,
 }
 
 impl Table {
     /// Builds a table from columns (altitudes strictly increasing, m;
     /// densities positive, kg/m³; optional columns of the same length).
+    /// Row numbers in errors are 1-based.
+    ///
+    /// ```
+    /// use acaps_core::atmosphere::Table;
+    /// let t = Table::new("demo", vec![0.0, 10e3], vec![1e-2, 1e-3], None, None, None).unwrap();
+    /// assert!((t.density(5e3) - 1e-2 * 0.1f64.sqrt()).abs() < 1e-15);
+    /// assert!(Table::new("bad", vec![0.0, 0.0], vec![1e-2, 1e-3], None, None, None).is_err());
+    /// ```
     pub fn new(
         name: impl Into<String>,
         altitudes_m: Vec<f64>,
@@ -32,31 +89,265 @@ impl Table {
         pressures_pa: Option<Vec<f64>>,
         speeds_of_sound_m_s: Option<Vec<f64>>,
     ) -> Result<Self, AtmosphereError> {
-        let _ = (name.into(), altitudes_m, densities_kg_m3, temperatures_k, pressures_pa, speeds_of_sound_m_s);
-        todo!()
+        let name = name.into();
+        let format = |message: String| AtmosphereError::Format { source_name: name.clone(), message };
+        let n = altitudes_m.len();
+        if n < 2 {
+            return Err(format(format!("a table needs at least 2 shells (rows), found {n}")));
+        }
+        if densities_kg_m3.len() != n {
+            return Err(format(format!(
+                "density column has {} values but altitude column has {n}",
+                densities_kg_m3.len()
+            )));
+        }
+        for (i, &h) in altitudes_m.iter().enumerate() {
+            if !h.is_finite() {
+                return Err(format(format!("row {}: altitude must be finite, found {h}", i + 1)));
+            }
+            if i > 0 && h <= altitudes_m[i - 1] {
+                return Err(AtmosphereError::NonIncreasingAltitude {
+                    source_name: name,
+                    row: i + 1,
+                    altitude_m: h,
+                    previous_m: altitudes_m[i - 1],
+                });
+            }
+        }
+        for (i, (&rho, &h)) in densities_kg_m3.iter().zip(&altitudes_m).enumerate() {
+            // `!(rho > 0)` also catches NaN.
+            if !(rho > 0.0 && rho.is_finite()) {
+                return Err(AtmosphereError::NonPositiveDensity {
+                    source_name: name,
+                    row: i + 1,
+                    altitude_m: h,
+                    density_kg_m3: rho,
+                });
+            }
+        }
+        for (column, values) in [
+            ("temperature_k", &temperatures_k),
+            ("pressure_pa", &pressures_pa),
+            ("speed_of_sound_m_s", &speeds_of_sound_m_s),
+        ] {
+            let Some(values) = values else { continue };
+            if values.len() != n {
+                return Err(format(format!("{column} column has {} values but altitude column has {n}", values.len())));
+            }
+            if let Some(i) = values.iter().position(|v| !(*v > 0.0 && v.is_finite())) {
+                return Err(format(format!(
+                    "row {} (altitude {} m): {column} must be positive and finite, found {}",
+                    i + 1,
+                    altitudes_m[i],
+                    values[i]
+                )));
+            }
+        }
+        let ln_density: Vec<f64> = densities_kg_m3.iter().map(|r| r.ln()).collect();
+        let ln_density_slope = (0..n - 1)
+            .map(|i| (ln_density[i + 1] - ln_density[i]) / (altitudes_m[i + 1] - altitudes_m[i]))
+            .collect();
+        Ok(Self {
+            name,
+            altitudes_m,
+            ln_density,
+            ln_density_slope,
+            densities_kg_m3,
+            temperatures_k,
+            pressures_pa,
+            speeds_of_sound_m_s,
+        })
     }
-    /// Parses the acaps CSV format (see `data/atmospheres/README.md`).
+
+    /// Parses the acaps CSV format (see `data/atmospheres/README.md`):
+    /// `#` comment lines, a header naming the columns, then one row per shell.
+    ///
+    /// ```
+    /// use acaps_core::atmosphere::Table;
+    /// let csv = "# demo\naltitude_km,density_kg_m3\n0,1e-2\n10,1e-3\n";
+    /// let t = Table::from_csv_str("demo", csv).unwrap();
+    /// assert_eq!(t.altitudes_m(), &[0.0, 10e3]);
+    /// ```
     pub fn from_csv_str(name: &str, text: &str) -> Result<Self, AtmosphereError> {
-        let _ = (name, text);
-        todo!()
+        let format = |message: String| AtmosphereError::Format { source_name: name.to_string(), message };
+        let mut lines = text
+            .lines()
+            .enumerate()
+            .map(|(i, l)| (i + 1, l.trim()))
+            .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
+
+        let Some((header_line, header)) = lines.next() else {
+            return Err(format("no header line (expected e.g. `altitude_km,density_kg_m3`)".into()));
+        };
+        let columns: Vec<&str> = header.split(',').map(str::trim).collect();
+        for (j, c) in columns.iter().enumerate() {
+            if !ALLOWED_COLUMNS.contains(c) {
+                return Err(format(format!(
+                    "line {header_line}: unknown column `{c}`; allowed columns are {}",
+                    ALLOWED_COLUMNS.join(", ")
+                )));
+            }
+            if columns[..j].contains(c) {
+                return Err(format(format!("line {header_line}: column `{c}` appears twice")));
+            }
+        }
+        let find = |c: &str| columns.iter().position(|x| *x == c);
+        let (altitude_col, altitude_scale) = match (find("altitude_km"), find("altitude_m")) {
+            (Some(_), Some(_)) => {
+                return Err(format(format!("line {header_line}: give either altitude_km or altitude_m, not both")))
+            }
+            (Some(j), None) => (j, 1e3),
+            (None, Some(j)) => (j, 1.0),
+            (None, None) => {
+                return Err(format(format!("line {header_line}: missing altitude column (altitude_km or altitude_m)")))
+            }
+        };
+        let Some(density_col) = find("density_kg_m3") else {
+            return Err(format(format!("line {header_line}: missing density column density_kg_m3")));
+        };
+
+        let mut data: Vec<Vec<f64>> = vec![Vec::new(); columns.len()];
+        for (row, (line_no, line)) in lines.enumerate() {
+            let row = row + 1;
+            let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+            if fields.len() != columns.len() {
+                return Err(format(format!(
+                    "row {row} (line {line_no}): expected {} values ({}), found {}",
+                    columns.len(),
+                    columns.join(","),
+                    fields.len()
+                )));
+            }
+            for (j, field) in fields.iter().enumerate() {
+                let value: f64 = field.parse().map_err(|_| {
+                    format(format!(
+                        "row {row} (line {line_no}), column {}: `{field}` is not a number",
+                        columns[j]
+                    ))
+                })?;
+                data[j].push(value);
+            }
+        }
+        let altitudes_m: Vec<f64> = data[altitude_col].iter().map(|h| h * altitude_scale).collect();
+        let densities = std::mem::take(&mut data[density_col]);
+        let mut take = |j: Option<usize>| j.map(|j| std::mem::take(&mut data[j]));
+        let temperatures = take(find("temperature_k"));
+        let pressures = take(find("pressure_pa"));
+        let speeds = take(find("speed_of_sound_m_s"));
+        Table::new(name, altitudes_m, densities, temperatures, pressures, speeds)
     }
-    /// Reads a CSV table file.
+
+    /// Reads a CSV table file; the path is the table's name.
+    ///
+    /// ```
+    /// use acaps_core::atmosphere::{AtmosphereError, Table};
+    /// let err = Table::from_csv_file(std::path::Path::new("no/such/file.csv")).unwrap_err();
+    /// assert!(matches!(err, AtmosphereError::Io { .. }));
+    /// ```
     pub fn from_csv_file(path: &std::path::Path) -> Result<Self, AtmosphereError> {
-        let _ = path;
-        todo!()
+        let name = path.display().to_string();
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| AtmosphereError::Io { path: name.clone(), message: e.to_string() })?;
+        Self::from_csv_str(&name, &text)
     }
+
     /// Number of shells.
-    pub fn len(&self) -> usize { todo!() }
+    pub fn len(&self) -> usize {
+        self.altitudes_m.len()
+    }
     /// Always false (a table has at least two shells).
-    pub fn is_empty(&self) -> bool { false }
+    pub fn is_empty(&self) -> bool {
+        false
+    }
     /// Shell altitudes, m.
-    pub fn altitudes_m(&self) -> &[f64] { todo!() }
+    pub fn altitudes_m(&self) -> &[f64] {
+        &self.altitudes_m
+    }
+    /// Shell densities as tabulated, kg/m³.
+    pub fn densities_kg_m3(&self) -> &[f64] {
+        &self.densities_kg_m3
+    }
     /// Whether the table has a speed-of-sound column (so Mach is available).
-    pub fn has_speed_of_sound(&self) -> bool { todo!() }
-    /// Density at `altitude_m`, kg/m³.
-    pub fn density(&self, altitude_m: f64) -> f64 { let _ = altitude_m; todo!() }
-    /// All columns at `altitude_m`.
-    pub fn sample(&self, altitude_m: f64) -> AtmosphereSample { let _ = altitude_m; todo!() }
+    pub fn has_speed_of_sound(&self) -> bool {
+        self.speeds_of_sound_m_s.is_some()
+    }
+
+    /// Finds the shell of `altitude_m`: binary search over the interior nodes,
+    /// so the result is always a valid shell (the bottom one below the table,
+    /// the top one above it). Allocation-free, O(log n).
+    #[inline]
+    fn locate(&self, altitude_m: f64) -> Position {
+        let h = &self.altitudes_m;
+        let n = h.len();
+        let shell = h[1..n - 1].partition_point(|&a| a <= altitude_m);
+        let offset_m = altitude_m - h[shell];
+        let weight = (offset_m / (h[shell + 1] - h[shell])).clamp(0.0, 1.0);
+        Position { shell, offset_m, weight }
+    }
+
+    /// Density at `altitude_m`, kg/m³: `exp(ln ρ_k + s_k (h − h_k))` in the
+    /// shell k containing h (MODEL.md §4), extrapolated with the end shells'
+    /// slopes outside the table. Positive for finite input.
+    ///
+    /// ```
+    /// let t = acaps_core::atmosphere::builtin_table("mars-gram-mean").unwrap();
+    /// assert!(t.density(130e3) < t.density(125e3));
+    /// ```
+    #[inline]
+    pub fn density(&self, altitude_m: f64) -> f64 {
+        let p = self.locate(altitude_m);
+        self.density_at(p)
+    }
+
+    #[inline]
+    fn density_at(&self, p: Position) -> f64 {
+        if p.offset_m == 0.0 {
+            // Exactly on a node: the tabulated value, not exp(ln ρ).
+            return self.densities_kg_m3[p.shell];
+        }
+        // A plain multiply-add (not `f64::mul_add`, which is a slow libm call on
+        // targets built without FMA).
+        (self.ln_density[p.shell] + self.ln_density_slope[p.shell] * p.offset_m).exp()
+    }
+
+    #[inline]
+    fn linear(column: &Option<Vec<f64>>, p: Position) -> Option<f64> {
+        column.as_ref().map(|v| {
+            let (lo, hi) = (v[p.shell], v[p.shell + 1]);
+            if p.weight == 1.0 {
+                hi
+            } else {
+                lo + (hi - lo) * p.weight
+            }
+        })
+    }
+
+    /// All columns at `altitude_m` (`None` for columns the table lacks).
+    ///
+    /// ```
+    /// let t = acaps_core::atmosphere::builtin_table("mars-gram-mean").unwrap();
+    /// let s = t.sample(5e3);
+    /// assert!((s.temperature_k.unwrap() - (227.5 + 198.2) / 2.0).abs() < 1e-12);
+    /// assert!(s.pressure_pa.is_none());
+    /// ```
+    pub fn sample(&self, altitude_m: f64) -> AtmosphereSample {
+        let p = self.locate(altitude_m);
+        AtmosphereSample {
+            density_kg_m3: self.density_at(p),
+            temperature_k: Self::linear(&self.temperatures_k, p),
+            pressure_pa: Self::linear(&self.pressures_pa, p),
+            speed_of_sound_m_s: Self::linear(&self.speeds_of_sound_m_s, p),
+        }
+    }
+
     /// `None` if the table starts at 0 m (or below), else its bottom altitude.
-    pub fn lower_limit_m(&self) -> Option<f64> { todo!() }
+    ///
+    /// ```
+    /// let t = acaps_core::atmosphere::builtin_table("mars-gram-mean").unwrap();
+    /// assert_eq!(t.lower_limit_m(), None);
+    /// ```
+    pub fn lower_limit_m(&self) -> Option<f64> {
+        let bottom = self.altitudes_m[0];
+        (bottom > 0.0).then_some(bottom)
+    }
 }
