@@ -351,3 +351,104 @@ impl Table {
         (bottom > 0.0).then_some(bottom)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn mars() -> Table {
+        builtin_table("mars-gram-mean").expect("built-in table parses")
+    }
+
+    /// Relative difference.
+    fn rel(a: f64, b: f64) -> f64 {
+        ((a - b) / b).abs()
+    }
+
+    /// Every name in BUILTIN_TABLES resolves (the embedded CSV is valid).
+    #[test]
+    fn builtin_tables_parse() {
+        for name in BUILTIN_TABLES {
+            let t = builtin_table(name).unwrap_or_else(|| panic!("{name} does not parse"));
+            assert_eq!(t.name, *name);
+        }
+        assert!(builtin_table("nope").is_none());
+    }
+
+    /// Closed form: between nodes (h₀, ρ₀), (h₁, ρ₁) at fraction t the
+    /// log-linear density is ρ₀^(1−t) ρ₁^t; ln/exp rounding keeps it to ~1e-14.
+    #[test]
+    fn log_linear_closed_form_at_fractions() {
+        let t = mars();
+        let h = t.altitudes_m().to_vec();
+        let r = t.densities_kg_m3().to_vec();
+        for i in 0..h.len() - 1 {
+            for f in [0.1, 0.25, 0.5, 0.9] {
+                let expected = r[i].powf(1.0 - f) * r[i + 1].powf(f);
+                let got = t.density(h[i] + f * (h[i + 1] - h[i]));
+                assert!(rel(got, expected) < 1e-12, "shell {i}, t={f}: {got} vs {expected}");
+            }
+        }
+    }
+
+    /// Extrapolation below the bottom uses the bottom shell's slope (closed form).
+    #[test]
+    fn below_bottom_uses_bottom_slope() {
+        let t = mars();
+        let slope = (5.762e-3f64 / 1.319e-2).ln() / 10e3;
+        let got = t.density(-2e3);
+        assert!(rel(got, 1.319e-2 * (slope * -2e3).exp()) < 1e-12);
+        assert!(got > 1.319e-2);
+        // Non-density columns hold their bottom values.
+        assert_eq!(t.sample(-2e3).temperature_k, Some(227.5));
+    }
+
+    /// The table with a bottom above 0 m reports its lower limit.
+    #[test]
+    fn lower_limit() {
+        let t = Table::new("x", vec![5e3, 6e3], vec![1.0, 0.5], None, None, None).unwrap();
+        assert_eq!(t.lower_limit_m(), Some(5e3));
+        let t = Table::new("x", vec![-1e3, 6e3], vec![1.0, 0.5], None, None, None).unwrap();
+        assert_eq!(t.lower_limit_m(), None);
+        assert!(!t.has_speed_of_sound());
+        assert_eq!(t.sample(0.0).temperature_k, None);
+    }
+
+    #[test]
+    fn mismatched_column_lengths_are_format_errors() {
+        let e = Table::new("x", vec![0.0, 1.0], vec![1.0], None, None, None).unwrap_err();
+        assert!(matches!(e, AtmosphereError::Format { .. }), "{e}");
+        let e = Table::new("x", vec![0.0, 1.0], vec![1.0, 0.5], Some(vec![200.0]), None, None).unwrap_err();
+        assert!(e.to_string().contains("temperature_k"), "{e}");
+        let e = Table::new("x", vec![0.0, 1.0], vec![1.0, 0.5], None, None, Some(vec![200.0, -1.0])).unwrap_err();
+        assert!(e.to_string().contains("row 2") && e.to_string().contains("speed_of_sound"), "{e}");
+        let e = Table::new("x", vec![0.0, f64::INFINITY], vec![1.0, 0.5], None, None, None).unwrap_err();
+        assert!(e.to_string().contains("finite"), "{e}");
+    }
+
+    #[test]
+    fn csv_header_problems() {
+        let both = "altitude_km,altitude_m,density_kg_m3\n0,0,1\n1,1000,0.5\n";
+        assert!(Table::from_csv_str("t", both).unwrap_err().to_string().contains("not both"));
+        let dup = "altitude_km,density_kg_m3,density_kg_m3\n0,1,1\n1,0.5,0.5\n";
+        assert!(Table::from_csv_str("t", dup).unwrap_err().to_string().contains("twice"));
+        let empty = "# only comments\n\n";
+        assert!(Table::from_csv_str("t", empty).unwrap_err().to_string().contains("no header"));
+        let no_alt = "density_kg_m3\n1\n0.5\n";
+        assert!(Table::from_csv_str("t", no_alt).unwrap_err().to_string().contains("altitude"));
+        let short = "altitude_m,density_kg_m3\n0,1\n1000\n";
+        let e = Table::from_csv_str("t", short).unwrap_err().to_string();
+        assert!(e.contains("row 2") && e.contains("line 3"), "{e}");
+    }
+
+    /// altitude_m columns are used as is; whitespace, CRLF, blank and comment
+    /// lines are tolerated.
+    #[test]
+    fn csv_altitude_m_and_whitespace() {
+        let csv = "# c\r\n\r\n altitude_m , density_kg_m3 ,pressure_pa\r\n0, 1.0, 600\r\n# mid comment\r\n\r\n1000 ,0.5,300\r\n";
+        let t = Table::from_csv_str("t", csv).unwrap();
+        assert_eq!(t.altitudes_m(), &[0.0, 1000.0]);
+        assert_eq!(t.sample(500.0).pressure_pa, Some(450.0));
+        assert_eq!(t.sample(2000.0).pressure_pa, Some(300.0));
+    }
+}
