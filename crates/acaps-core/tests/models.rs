@@ -1,0 +1,294 @@
+//! Physical models (MODEL.md §3 gravity, §4 atmosphere) through the public API:
+//! the built-in Mars table against its published source, the log-linear
+//! interpolation against closed forms, table validation errors, and the
+//! exponential atmosphere.
+
+use acaps_core::atmosphere::{builtin_table, AtmosphereError, Exponential, Table};
+use acaps_core::planet::{GravityModel, ZonalGravity};
+use proptest::prelude::*;
+
+/// Mars-GRAM 2010 mean profile as tabulated for Girija et al. 2022,
+/// DOI 10.2514/1.A35214: (altitude km, temperature K, density kg/m³, speed of sound m/s).
+const MARS_GRAM_MEAN: [(f64, f64, f64, f64); 14] = [
+    (0.0, 227.5, 1.319e-2, 236.38),
+    (10.0, 198.2, 5.762e-3, 220.70),
+    (20.0, 176.6, 2.190e-3, 208.34),
+    (30.0, 154.3, 7.659e-4, 194.73),
+    (40.0, 137.7, 2.357e-4, 183.96),
+    (50.0, 131.0, 6.420e-5, 179.26),
+    (60.0, 148.3, 1.754e-5, 190.67),
+    (70.0, 145.8, 7.254e-6, 189.32),
+    (80.0, 131.8, 2.022e-6, 183.70),
+    (90.0, 121.1, 4.192e-7, 177.85),
+    (100.0, 118.8, 7.749e-8, 175.98),
+    (110.0, 126.8, 1.488e-8, 181.53),
+    (120.0, 147.5, 3.205e-9, 195.63),
+    (125.0, 159.3, 1.632e-9, 203.58),
+];
+
+fn mars() -> Table {
+    builtin_table("mars-gram-mean").expect("built-in table")
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    ((a - b) / b).abs()
+}
+
+fn next_up(x: f64) -> f64 {
+    // x > 0 in these tests, so the next representable value is bits + 1.
+    f64::from_bits(x.to_bits() + 1)
+}
+fn next_down(x: f64) -> f64 {
+    f64::from_bits(x.to_bits() - 1)
+}
+
+// ---------------------------------------------------------------- table data
+
+/// Reference: the published table above. At the nodes no interpolation is
+/// involved, so only ln/exp rounding (~1e-15) could differ: tolerance 1e-12.
+#[test]
+fn builtin_mars_reproduces_published_nodes() {
+    let t = mars();
+    assert_eq!(t.len(), MARS_GRAM_MEAN.len());
+    assert!(t.has_speed_of_sound());
+    assert_eq!(t.lower_limit_m(), None);
+    for (km, temp, rho, a) in MARS_GRAM_MEAN {
+        let s = t.sample(km * 1e3);
+        assert!(rel(s.density_kg_m3, rho) < 1e-12, "density at {km} km: {}", s.density_kg_m3);
+        assert!(rel(t.density(km * 1e3), rho) < 1e-12);
+        assert!(rel(s.temperature_k.unwrap(), temp) < 1e-12, "temperature at {km} km");
+        assert!(rel(s.speed_of_sound_m_s.unwrap(), a) < 1e-12, "speed of sound at {km} km");
+        assert_eq!(s.pressure_pa, None);
+    }
+}
+
+// ------------------------------------------------------------ interpolation
+
+/// Closed form: log-linear ⇒ at the midpoint ρ = √(ρ_i ρ_{i+1}) (geometric
+/// mean); linear ⇒ T = (T_i + T_{i+1})/2. Rounding only: 1e-12 relative.
+#[test]
+fn midpoints_are_geometric_and_arithmetic_means() {
+    let t = mars();
+    for w in MARS_GRAM_MEAN.windows(2) {
+        let (h0, t0, r0, a0) = w[0];
+        let (h1, t1, r1, a1) = w[1];
+        let s = t.sample(0.5 * (h0 + h1) * 1e3);
+        assert!(rel(s.density_kg_m3, (r0 * r1).sqrt()) < 1e-12, "density between {h0} and {h1} km");
+        assert!(rel(s.temperature_k.unwrap(), 0.5 * (t0 + t1)) < 1e-12);
+        assert!(rel(s.speed_of_sound_m_s.unwrap(), 0.5 * (a0 + a1)) < 1e-12);
+    }
+}
+
+/// Continuity: at each interior node, density one ulp below and one ulp above
+/// come from different shells' formulas. They differ by slope·(2 ulp of h)
+/// ~ 1e-4/m · 3e-11 m (negligible) plus ln/exp rounding (~1e-14): 1e-12.
+#[test]
+fn density_is_continuous_at_shell_boundaries() {
+    let t = mars();
+    for &h in &t.altitudes_m()[1..] {
+        let below = t.density(next_down(h));
+        let above = t.density(next_up(h));
+        let at = t.density(h);
+        assert!(rel(below, above) < 1e-12, "jump at {h} m: {below} vs {above}");
+        assert!(rel(below, at) < 1e-12 && rel(above, at) < 1e-12);
+        let (sb, sa) = (t.sample(next_down(h)), t.sample(next_up(h)));
+        assert!(rel(sb.temperature_k.unwrap(), sa.temperature_k.unwrap()) < 1e-12);
+    }
+}
+
+/// Positivity and monotonicity (this profile's density decreases with
+/// altitude at every shell) on a 10 m grid from −5 km to 400 km, incl. above the top.
+#[test]
+fn density_positive_and_finite_on_fine_grid() {
+    let t = mars();
+    let mut previous = f64::INFINITY;
+    for i in -500..=40_000 {
+        let h = i as f64 * 10.0;
+        let rho = t.density(h);
+        assert!(rho > 0.0 && rho.is_finite(), "density {rho} at {h} m");
+        assert!(rho <= previous, "density increases at {h} m");
+        previous = rho;
+    }
+}
+
+/// Above the top: log-linear extrapolation of the last shell, so the local
+/// scale height −1/(d ln ρ/dh) equals H = Δh / ln(ρ_i/ρ_{i+1}) of the
+/// 120–125 km shell everywhere above 125 km. Measured over 10 km intervals
+/// (exact for an exponential), ln/exp rounding of ~1e-14 on ln ratios of ~1
+/// gives ~1e-13 relative on H: tolerance 1e-10.
+#[test]
+fn above_top_keeps_top_shell_scale_height() {
+    let t = mars();
+    let h_top = 5e3 / (3.205e-9f64 / 1.632e-9).ln();
+    for start_km in [125.0, 130.0, 200.0, 300.0] {
+        let (a, b) = (start_km * 1e3, (start_km + 10.0) * 1e3);
+        let h = (b - a) / (t.density(a) / t.density(b)).ln();
+        assert!(rel(h, h_top) < 1e-10, "H above {start_km} km: {h} vs {h_top}");
+    }
+    // Closed form at 150 km.
+    assert!(rel(t.density(150e3), 1.632e-9 * (-25e3 / h_top).exp()) < 1e-12);
+    // The other columns hold their top values.
+    let s = t.sample(200e3);
+    assert_eq!(s.temperature_k, Some(159.3));
+    assert_eq!(s.speed_of_sound_m_s, Some(203.58));
+}
+
+proptest! {
+    /// Invariant of log-linear interpolation (an exponential between two
+    /// positive values is monotone): inside a shell the density lies between
+    /// the bracketing shells' densities.
+    #[test]
+    fn interpolated_density_between_bracketing_shells(h in 0.0f64..125e3) {
+        let t = mars();
+        let alts = t.altitudes_m();
+        let i = alts.partition_point(|&a| a <= h).clamp(1, alts.len() - 1) - 1;
+        let (r0, r1) = (t.densities_kg_m3()[i], t.densities_kg_m3()[i + 1]);
+        let (lo, hi) = (r0.min(r1), r0.max(r1));
+        let rho = t.density(h);
+        // 1e-14 relative slack for exp rounding at the shell ends.
+        prop_assert!(rho >= lo * (1.0 - 1e-14) && rho <= hi * (1.0 + 1e-14), "{rho} not in [{lo}, {hi}] at {h} m");
+    }
+
+    /// Same invariant on random tables.
+    #[test]
+    fn random_tables_stay_between_bracketing_shells(
+        steps in prop::collection::vec((1.0f64..20e3, -30.0f64..5.0), 1..12),
+        f in 0.0f64..1.0,
+    ) {
+        let mut alts = vec![0.0];
+        let mut rhos = vec![1.0];
+        for (dh, ln_ratio) in &steps {
+            alts.push(alts.last().unwrap() + dh);
+            rhos.push(rhos.last().unwrap() * ln_ratio.exp());
+        }
+        let t = Table::new("random", alts.clone(), rhos.clone(), None, None, None).unwrap();
+        for i in 0..alts.len() - 1 {
+            let rho = t.density(alts[i] + f * (alts[i + 1] - alts[i]));
+            let (lo, hi) = (rhos[i].min(rhos[i + 1]), rhos[i].max(rhos[i + 1]));
+            prop_assert!(rho > 0.0);
+            prop_assert!(rho >= lo * (1.0 - 1e-12) && rho <= hi * (1.0 + 1e-12));
+        }
+    }
+}
+
+// ------------------------------------------------------------------- errors
+
+const HEADER: &str = "altitude_km,density_kg_m3\n";
+
+fn parse(body: &str) -> AtmosphereError {
+    Table::from_csv_str("test.csv", &format!("# test\n{HEADER}{body}")).unwrap_err()
+}
+
+#[test]
+fn non_increasing_altitude_is_rejected() {
+    let e = parse("0,1e-2\n10,5e-3\n10,1e-3\n");
+    assert_eq!(
+        e,
+        AtmosphereError::NonIncreasingAltitude { source_name: "test.csv".into(), row: 3, altitude_m: 10e3, previous_m: 10e3 }
+    );
+    assert!(e.to_string().contains("test.csv") && e.to_string().contains("row 3"), "{e}");
+    let e = parse("0,1e-2\n10,5e-3\n5,1e-3\n");
+    assert!(matches!(e, AtmosphereError::NonIncreasingAltitude { row: 3, .. }), "{e}");
+}
+
+#[test]
+fn zero_negative_nan_density_is_rejected() {
+    for (bad, shown) in [("0", "0"), ("-1e-3", "-0.001"), ("NaN", "NaN"), ("inf", "inf")] {
+        let e = parse(&format!("0,1e-2\n10,{bad}\n"));
+        match &e {
+            AtmosphereError::NonPositiveDensity { source_name, row, altitude_m, .. } => {
+                assert_eq!((source_name.as_str(), *row, *altitude_m), ("test.csv", 2, 10e3));
+            }
+            other => panic!("{bad}: wrong error {other:?}"),
+        }
+        let msg = e.to_string();
+        assert!(msg.contains("positive") && msg.contains("row 2") && msg.contains(shown), "{msg}");
+    }
+}
+
+#[test]
+fn fewer_than_two_rows_is_rejected() {
+    for body in ["", "0,1e-2\n"] {
+        let e = parse(body);
+        assert!(matches!(e, AtmosphereError::Format { .. }), "{e:?}");
+        assert!(e.to_string().contains("at least 2"), "{e}");
+    }
+}
+
+#[test]
+fn unknown_column_lists_allowed_names() {
+    let e = Table::from_csv_str("t.csv", "altitude_km,density_kg_m3,humidity\n0,1,1\n1,0.5,1\n").unwrap_err();
+    let msg = e.to_string();
+    assert!(matches!(e, AtmosphereError::Format { .. }));
+    assert!(msg.contains("t.csv") && msg.contains("humidity"), "{msg}");
+    for allowed in ["altitude_km", "altitude_m", "density_kg_m3", "temperature_k", "pressure_pa", "speed_of_sound_m_s"] {
+        assert!(msg.contains(allowed), "{msg} does not list {allowed}");
+    }
+}
+
+#[test]
+fn missing_density_column_is_rejected() {
+    let e = Table::from_csv_str("t.csv", "altitude_km,temperature_k\n0,200\n1,190\n").unwrap_err();
+    assert!(matches!(e, AtmosphereError::Format { .. }));
+    assert!(e.to_string().contains("missing density column"), "{e}");
+}
+
+#[test]
+fn malformed_number_names_row_and_column() {
+    let e = Table::from_csv_str("t.csv", "altitude_km,density_kg_m3,temperature_k\n0,1e-2,200\n10,5e-3,19O\n").unwrap_err();
+    let msg = e.to_string();
+    assert!(matches!(e, AtmosphereError::Format { .. }));
+    assert!(msg.contains("row 2") && msg.contains("temperature_k") && msg.contains("19O"), "{msg}");
+}
+
+#[test]
+fn missing_file_is_io_error_with_path() {
+    let path = std::path::Path::new("/nonexistent/acaps/atmosphere.csv");
+    match Table::from_csv_file(path) {
+        Err(AtmosphereError::Io { path: p, message }) => {
+            assert_eq!(p, "/nonexistent/acaps/atmosphere.csv");
+            assert!(!message.is_empty());
+        }
+        other => panic!("expected Io error, got {other:?}"),
+    }
+}
+
+/// The file in data/atmospheres/ read from disk equals the embedded built-in
+/// (only the name differs: file tables are named by their path).
+#[test]
+fn data_file_matches_builtin() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/atmospheres/mars-gram-mean.csv");
+    let mut from_file = Table::from_csv_file(&path).unwrap();
+    assert_eq!(from_file.name, path.display().to_string());
+    from_file.name = "mars-gram-mean".into();
+    assert_eq!(from_file, mars());
+}
+
+// -------------------------------------------------------------- exponential
+
+/// Closed form: ρ(h₀) = ρ₀ exactly, ρ(h₀ + H) = ρ₀/e to exp rounding (1e-15).
+#[test]
+fn exponential_reference_and_scale_height() {
+    let e = Exponential { density_kg_m3: 0.020, reference_altitude_m: 0.0, scale_height_m: 11.1e3 };
+    assert_eq!(e.density(0.0), 0.020);
+    assert!(rel(e.density(11.1e3), 0.020 / std::f64::consts::E) < 1e-15);
+}
+
+// ------------------------------------------------------------------ gravity
+
+/// Mars J2 gravity (preset constants) at the surface equator: closed form of
+/// MODEL.md §3 with φ = 0: g_r = −(μ/R²)(1 + 1.5 J₂), g_φ = −(μ/R²)(−1.5 J₃)
+/// in the J3 model. Rounding only: 1e-14.
+#[test]
+fn gravity_equator_closed_form() {
+    let (mu, r, j2, j3) = (4.282837e13, 3396.19e3, 1.96045e-3, 3.15e-5);
+    let g = ZonalGravity::new(mu, r, j2, j3, GravityModel::J3);
+    let (gr, gphi) = g.acceleration(r, 0.0, 1.0);
+    let g0 = mu / (r * r);
+    assert!(rel(gr, -g0 * (1.0 + 1.5 * j2)) < 1e-14);
+    assert!(rel(gphi, 1.5 * j3 * g0) < 1e-14);
+    // At the pole (sin φ = 1, cos φ = 0): g_r = −(μ/R²)(1 − 3J₂ − 4J₃), g_φ = 0.
+    let (gr, gphi) = g.acceleration(r, 1.0, 0.0);
+    assert!(rel(gr, -g0 * (1.0 - 3.0 * j2 - 4.0 * j3)) < 1e-14);
+    assert_eq!(gphi, 0.0);
+}
