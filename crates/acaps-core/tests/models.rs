@@ -54,10 +54,20 @@ fn builtin_mars_reproduces_published_nodes() {
     assert_eq!(t.lower_limit_m(), None);
     for (km, temp, rho, a) in MARS_GRAM_MEAN {
         let s = t.sample(km * 1e3);
-        assert!(rel(s.density_kg_m3, rho) < 1e-12, "density at {km} km: {}", s.density_kg_m3);
+        assert!(
+            rel(s.density_kg_m3, rho) < 1e-12,
+            "density at {km} km: {}",
+            s.density_kg_m3
+        );
         assert!(rel(t.density(km * 1e3), rho) < 1e-12);
-        assert!(rel(s.temperature_k.unwrap(), temp) < 1e-12, "temperature at {km} km");
-        assert!(rel(s.speed_of_sound_m_s.unwrap(), a) < 1e-12, "speed of sound at {km} km");
+        assert!(
+            rel(s.temperature_k.unwrap(), temp) < 1e-12,
+            "temperature at {km} km"
+        );
+        assert!(
+            rel(s.speed_of_sound_m_s.unwrap(), a) < 1e-12,
+            "speed of sound at {km} km"
+        );
         assert_eq!(s.pressure_pa, None);
     }
 }
@@ -73,7 +83,10 @@ fn midpoints_are_geometric_and_arithmetic_means() {
         let (h0, t0, r0, a0) = w[0];
         let (h1, t1, r1, a1) = w[1];
         let s = t.sample(0.5 * (h0 + h1) * 1e3);
-        assert!(rel(s.density_kg_m3, (r0 * r1).sqrt()) < 1e-12, "density between {h0} and {h1} km");
+        assert!(
+            rel(s.density_kg_m3, (r0 * r1).sqrt()) < 1e-12,
+            "density between {h0} and {h1} km"
+        );
         assert!(rel(s.temperature_k.unwrap(), 0.5 * (t0 + t1)) < 1e-12);
         assert!(rel(s.speed_of_sound_m_s.unwrap(), 0.5 * (a0 + a1)) < 1e-12);
     }
@@ -89,7 +102,10 @@ fn density_is_continuous_at_shell_boundaries() {
         let below = t.density(next_down(h));
         let above = t.density(next_up(h));
         let at = t.density(h);
-        assert!(rel(below, above) < 1e-12, "jump at {h} m: {below} vs {above}");
+        assert!(
+            rel(below, above) < 1e-12,
+            "jump at {h} m: {below} vs {above}"
+        );
         assert!(rel(below, at) < 1e-12 && rel(above, at) < 1e-12);
         let (sb, sa) = (t.sample(next_down(h)), t.sample(next_up(h)));
         assert!(rel(sb.temperature_k.unwrap(), sa.temperature_k.unwrap()) < 1e-12);
@@ -123,7 +139,10 @@ fn above_top_keeps_top_shell_scale_height() {
     for start_km in [125.0, 130.0, 200.0, 300.0] {
         let (a, b) = (start_km * 1e3, (start_km + 10.0) * 1e3);
         let h = (b - a) / (t.density(a) / t.density(b)).ln();
-        assert!(rel(h, h_top) < 1e-10, "H above {start_km} km: {h} vs {h_top}");
+        assert!(
+            rel(h, h_top) < 1e-10,
+            "H above {start_km} km: {h} vs {h_top}"
+        );
     }
     // Closed form at 150 km.
     assert!(rel(t.density(150e3), 1.632e-9 * (-25e3 / h_top).exp()) < 1e-12);
@@ -184,25 +203,52 @@ fn non_increasing_altitude_is_rejected() {
     let e = parse("0,1e-2\n10,5e-3\n10,1e-3\n");
     assert_eq!(
         e,
-        AtmosphereError::NonIncreasingAltitude { source_name: "test.csv".into(), row: 3, altitude_m: 10e3, previous_m: 10e3 }
+        AtmosphereError::NonIncreasingAltitude {
+            source_name: "test.csv".into(),
+            row: 3,
+            altitude_m: 10e3,
+            previous_m: 10e3
+        }
     );
-    assert!(e.to_string().contains("test.csv") && e.to_string().contains("row 3"), "{e}");
+    assert!(
+        e.to_string().contains("test.csv") && e.to_string().contains("row 3"),
+        "{e}"
+    );
     let e = parse("0,1e-2\n10,5e-3\n5,1e-3\n");
-    assert!(matches!(e, AtmosphereError::NonIncreasingAltitude { row: 3, .. }), "{e}");
+    assert!(
+        matches!(e, AtmosphereError::NonIncreasingAltitude { row: 3, .. }),
+        "{e}"
+    );
 }
 
 #[test]
 fn zero_negative_nan_density_is_rejected() {
-    for (bad, shown) in [("0", "0"), ("-1e-3", "-0.001"), ("NaN", "NaN"), ("inf", "inf")] {
+    for (bad, shown) in [
+        ("0", "0"),
+        ("-1e-3", "-0.001"),
+        ("NaN", "NaN"),
+        ("inf", "inf"),
+    ] {
         let e = parse(&format!("0,1e-2\n10,{bad}\n"));
         match &e {
-            AtmosphereError::NonPositiveDensity { source_name, row, altitude_m, .. } => {
-                assert_eq!((source_name.as_str(), *row, *altitude_m), ("test.csv", 2, 10e3));
+            AtmosphereError::NonPositiveDensity {
+                source_name,
+                row,
+                altitude_m,
+                ..
+            } => {
+                assert_eq!(
+                    (source_name.as_str(), *row, *altitude_m),
+                    ("test.csv", 2, 10e3)
+                );
             }
             other => panic!("{bad}: wrong error {other:?}"),
         }
         let msg = e.to_string();
-        assert!(msg.contains("positive") && msg.contains("row 2") && msg.contains(shown), "{msg}");
+        assert!(
+            msg.contains("positive") && msg.contains("row 2") && msg.contains(shown),
+            "{msg}"
+        );
     }
 }
 
@@ -217,11 +263,22 @@ fn fewer_than_two_rows_is_rejected() {
 
 #[test]
 fn unknown_column_lists_allowed_names() {
-    let e = Table::from_csv_str("t.csv", "altitude_km,density_kg_m3,humidity\n0,1,1\n1,0.5,1\n").unwrap_err();
+    let e = Table::from_csv_str(
+        "t.csv",
+        "altitude_km,density_kg_m3,humidity\n0,1,1\n1,0.5,1\n",
+    )
+    .unwrap_err();
     let msg = e.to_string();
     assert!(matches!(e, AtmosphereError::Format { .. }));
     assert!(msg.contains("t.csv") && msg.contains("humidity"), "{msg}");
-    for allowed in ["altitude_km", "altitude_m", "density_kg_m3", "temperature_k", "pressure_pa", "speed_of_sound_m_s"] {
+    for allowed in [
+        "altitude_km",
+        "altitude_m",
+        "density_kg_m3",
+        "temperature_k",
+        "pressure_pa",
+        "speed_of_sound_m_s",
+    ] {
         assert!(msg.contains(allowed), "{msg} does not list {allowed}");
     }
 }
@@ -235,10 +292,17 @@ fn missing_density_column_is_rejected() {
 
 #[test]
 fn malformed_number_names_row_and_column() {
-    let e = Table::from_csv_str("t.csv", "altitude_km,density_kg_m3,temperature_k\n0,1e-2,200\n10,5e-3,19O\n").unwrap_err();
+    let e = Table::from_csv_str(
+        "t.csv",
+        "altitude_km,density_kg_m3,temperature_k\n0,1e-2,200\n10,5e-3,19O\n",
+    )
+    .unwrap_err();
     let msg = e.to_string();
     assert!(matches!(e, AtmosphereError::Format { .. }));
-    assert!(msg.contains("row 2") && msg.contains("temperature_k") && msg.contains("19O"), "{msg}");
+    assert!(
+        msg.contains("row 2") && msg.contains("temperature_k") && msg.contains("19O"),
+        "{msg}"
+    );
 }
 
 #[test]
@@ -257,7 +321,8 @@ fn missing_file_is_io_error_with_path() {
 /// (only the name differs: file tables are named by their path).
 #[test]
 fn data_file_matches_builtin() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/atmospheres/mars-gram-mean.csv");
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../data/atmospheres/mars-gram-mean.csv");
     let mut from_file = Table::from_csv_file(&path).unwrap();
     assert_eq!(from_file.name, path.display().to_string());
     from_file.name = "mars-gram-mean".into();
@@ -269,7 +334,11 @@ fn data_file_matches_builtin() {
 /// Closed form: ρ(h₀) = ρ₀ exactly, ρ(h₀ + H) = ρ₀/e to exp rounding (1e-15).
 #[test]
 fn exponential_reference_and_scale_height() {
-    let e = Exponential { density_kg_m3: 0.020, reference_altitude_m: 0.0, scale_height_m: 11.1e3 };
+    let e = Exponential {
+        density_kg_m3: 0.020,
+        reference_altitude_m: 0.0,
+        scale_height_m: 11.1e3,
+    };
     assert_eq!(e.density(0.0), 0.020);
     assert!(rel(e.density(11.1e3), 0.020 / std::f64::consts::E) < 1e-15);
 }

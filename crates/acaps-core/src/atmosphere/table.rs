@@ -38,8 +38,14 @@ pub fn builtin_table(name: &str) -> Option<Table> {
 }
 
 /// Column names recognised in a CSV header.
-const ALLOWED_COLUMNS: &[&str] =
-    &["altitude_km", "altitude_m", "density_kg_m3", "temperature_k", "pressure_pa", "speed_of_sound_m_s"];
+const ALLOWED_COLUMNS: &[&str] = &[
+    "altitude_km",
+    "altitude_m",
+    "density_kg_m3",
+    "temperature_k",
+    "pressure_pa",
+    "speed_of_sound_m_s",
+];
 
 /// A tabulated atmosphere.
 #[derive(Debug, Clone, PartialEq)]
@@ -90,10 +96,15 @@ impl Table {
         speeds_of_sound_m_s: Option<Vec<f64>>,
     ) -> Result<Self, AtmosphereError> {
         let name = name.into();
-        let format = |message: String| AtmosphereError::Format { source_name: name.clone(), message };
+        let format = |message: String| AtmosphereError::Format {
+            source_name: name.clone(),
+            message,
+        };
         let n = altitudes_m.len();
         if n < 2 {
-            return Err(format(format!("a table needs at least 2 shells (rows), found {n}")));
+            return Err(format(format!(
+                "a table needs at least 2 shells (rows), found {n}"
+            )));
         }
         if densities_kg_m3.len() != n {
             return Err(format(format!(
@@ -103,7 +114,10 @@ impl Table {
         }
         for (i, &h) in altitudes_m.iter().enumerate() {
             if !h.is_finite() {
-                return Err(format(format!("row {}: altitude must be finite, found {h}", i + 1)));
+                return Err(format(format!(
+                    "row {}: altitude must be finite, found {h}",
+                    i + 1
+                )));
             }
             if i > 0 && h <= altitudes_m[i - 1] {
                 return Err(AtmosphereError::NonIncreasingAltitude {
@@ -132,7 +146,10 @@ impl Table {
         ] {
             let Some(values) = values else { continue };
             if values.len() != n {
-                return Err(format(format!("{column} column has {} values but altitude column has {n}", values.len())));
+                return Err(format(format!(
+                    "{column} column has {} values but altitude column has {n}",
+                    values.len()
+                )));
             }
             if let Some(i) = values.iter().position(|v| !(*v > 0.0 && v.is_finite())) {
                 return Err(format(format!(
@@ -169,7 +186,10 @@ impl Table {
     /// assert_eq!(t.altitudes_m(), &[0.0, 10e3]);
     /// ```
     pub fn from_csv_str(name: &str, text: &str) -> Result<Self, AtmosphereError> {
-        let format = |message: String| AtmosphereError::Format { source_name: name.to_string(), message };
+        let format = |message: String| AtmosphereError::Format {
+            source_name: name.to_string(),
+            message,
+        };
         let mut lines = text
             .lines()
             .enumerate()
@@ -177,7 +197,9 @@ impl Table {
             .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
 
         let Some((header_line, header)) = lines.next() else {
-            return Err(format("no header line (expected e.g. `altitude_km,density_kg_m3`)".into()));
+            return Err(format(
+                "no header line (expected e.g. `altitude_km,density_kg_m3`)".into(),
+            ));
         };
         let columns: Vec<&str> = header.split(',').map(str::trim).collect();
         for (j, c) in columns.iter().enumerate() {
@@ -188,22 +210,30 @@ impl Table {
                 )));
             }
             if columns[..j].contains(c) {
-                return Err(format(format!("line {header_line}: column `{c}` appears twice")));
+                return Err(format(format!(
+                    "line {header_line}: column `{c}` appears twice"
+                )));
             }
         }
         let find = |c: &str| columns.iter().position(|x| *x == c);
         let (altitude_col, altitude_scale) = match (find("altitude_km"), find("altitude_m")) {
             (Some(_), Some(_)) => {
-                return Err(format(format!("line {header_line}: give either altitude_km or altitude_m, not both")))
+                return Err(format(format!(
+                    "line {header_line}: give either altitude_km or altitude_m, not both"
+                )))
             }
             (Some(j), None) => (j, 1e3),
             (None, Some(j)) => (j, 1.0),
             (None, None) => {
-                return Err(format(format!("line {header_line}: missing altitude column (altitude_km or altitude_m)")))
+                return Err(format(format!(
+                    "line {header_line}: missing altitude column (altitude_km or altitude_m)"
+                )))
             }
         };
         let Some(density_col) = find("density_kg_m3") else {
-            return Err(format(format!("line {header_line}: missing density column density_kg_m3")));
+            return Err(format(format!(
+                "line {header_line}: missing density column density_kg_m3"
+            )));
         };
 
         let mut data: Vec<Vec<f64>> = vec![Vec::new(); columns.len()];
@@ -228,13 +258,23 @@ impl Table {
                 data[j].push(value);
             }
         }
-        let altitudes_m: Vec<f64> = data[altitude_col].iter().map(|h| h * altitude_scale).collect();
+        let altitudes_m: Vec<f64> = data[altitude_col]
+            .iter()
+            .map(|h| h * altitude_scale)
+            .collect();
         let densities = std::mem::take(&mut data[density_col]);
         let mut take = |j: Option<usize>| j.map(|j| std::mem::take(&mut data[j]));
         let temperatures = take(find("temperature_k"));
         let pressures = take(find("pressure_pa"));
         let speeds = take(find("speed_of_sound_m_s"));
-        Table::new(name, altitudes_m, densities, temperatures, pressures, speeds)
+        Table::new(
+            name,
+            altitudes_m,
+            densities,
+            temperatures,
+            pressures,
+            speeds,
+        )
     }
 
     /// Reads a CSV table file; the path is the table's name.
@@ -246,8 +286,10 @@ impl Table {
     /// ```
     pub fn from_csv_file(path: &std::path::Path) -> Result<Self, AtmosphereError> {
         let name = path.display().to_string();
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| AtmosphereError::Io { path: name.clone(), message: e.to_string() })?;
+        let text = std::fs::read_to_string(path).map_err(|e| AtmosphereError::Io {
+            path: name.clone(),
+            message: e.to_string(),
+        })?;
         Self::from_csv_str(&name, &text)
     }
 
@@ -282,7 +324,11 @@ impl Table {
         let shell = h[1..n - 1].partition_point(|&a| a <= altitude_m);
         let offset_m = altitude_m - h[shell];
         let weight = (offset_m / (h[shell + 1] - h[shell])).clamp(0.0, 1.0);
-        Position { shell, offset_m, weight }
+        Position {
+            shell,
+            offset_m,
+            weight,
+        }
     }
 
     /// Density at `altitude_m`, kg/m³: `exp(ln ρ_k + s_k (h − h_k))` in the
@@ -386,7 +432,10 @@ mod tests {
             for f in [0.1, 0.25, 0.5, 0.9] {
                 let expected = r[i].powf(1.0 - f) * r[i + 1].powf(f);
                 let got = t.density(h[i] + f * (h[i + 1] - h[i]));
-                assert!(rel(got, expected) < 1e-12, "shell {i}, t={f}: {got} vs {expected}");
+                assert!(
+                    rel(got, expected) < 1e-12,
+                    "shell {i}, t={f}: {got} vs {expected}"
+                );
             }
         }
     }
@@ -418,24 +467,63 @@ mod tests {
     fn mismatched_column_lengths_are_format_errors() {
         let e = Table::new("x", vec![0.0, 1.0], vec![1.0], None, None, None).unwrap_err();
         assert!(matches!(e, AtmosphereError::Format { .. }), "{e}");
-        let e = Table::new("x", vec![0.0, 1.0], vec![1.0, 0.5], Some(vec![200.0]), None, None).unwrap_err();
+        let e = Table::new(
+            "x",
+            vec![0.0, 1.0],
+            vec![1.0, 0.5],
+            Some(vec![200.0]),
+            None,
+            None,
+        )
+        .unwrap_err();
         assert!(e.to_string().contains("temperature_k"), "{e}");
-        let e = Table::new("x", vec![0.0, 1.0], vec![1.0, 0.5], None, None, Some(vec![200.0, -1.0])).unwrap_err();
-        assert!(e.to_string().contains("row 2") && e.to_string().contains("speed_of_sound"), "{e}");
-        let e = Table::new("x", vec![0.0, f64::INFINITY], vec![1.0, 0.5], None, None, None).unwrap_err();
+        let e = Table::new(
+            "x",
+            vec![0.0, 1.0],
+            vec![1.0, 0.5],
+            None,
+            None,
+            Some(vec![200.0, -1.0]),
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string().contains("row 2") && e.to_string().contains("speed_of_sound"),
+            "{e}"
+        );
+        let e = Table::new(
+            "x",
+            vec![0.0, f64::INFINITY],
+            vec![1.0, 0.5],
+            None,
+            None,
+            None,
+        )
+        .unwrap_err();
         assert!(e.to_string().contains("finite"), "{e}");
     }
 
     #[test]
     fn csv_header_problems() {
         let both = "altitude_km,altitude_m,density_kg_m3\n0,0,1\n1,1000,0.5\n";
-        assert!(Table::from_csv_str("t", both).unwrap_err().to_string().contains("not both"));
+        assert!(Table::from_csv_str("t", both)
+            .unwrap_err()
+            .to_string()
+            .contains("not both"));
         let dup = "altitude_km,density_kg_m3,density_kg_m3\n0,1,1\n1,0.5,0.5\n";
-        assert!(Table::from_csv_str("t", dup).unwrap_err().to_string().contains("twice"));
+        assert!(Table::from_csv_str("t", dup)
+            .unwrap_err()
+            .to_string()
+            .contains("twice"));
         let empty = "# only comments\n\n";
-        assert!(Table::from_csv_str("t", empty).unwrap_err().to_string().contains("no header"));
+        assert!(Table::from_csv_str("t", empty)
+            .unwrap_err()
+            .to_string()
+            .contains("no header"));
         let no_alt = "density_kg_m3\n1\n0.5\n";
-        assert!(Table::from_csv_str("t", no_alt).unwrap_err().to_string().contains("altitude"));
+        assert!(Table::from_csv_str("t", no_alt)
+            .unwrap_err()
+            .to_string()
+            .contains("altitude"));
         let short = "altitude_m,density_kg_m3\n0,1\n1000\n";
         let e = Table::from_csv_str("t", short).unwrap_err().to_string();
         assert!(e.contains("row 2") && e.contains("line 3"), "{e}");

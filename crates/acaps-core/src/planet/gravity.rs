@@ -52,7 +52,11 @@ impl ZonalGravity {
     /// assert_eq!((g.mu, g.radius, g.j2, g.j3), (1.0, 1.0, 1.96e-3, 3.15e-5));
     /// ```
     pub fn canonical(&self) -> Self {
-        Self { mu: 1.0, radius: 1.0, ..*self }
+        Self {
+            mu: 1.0,
+            radius: 1.0,
+            ..*self
+        }
     }
 
     /// Potential U at radius `r` and latitude `lat` (rad), in the field's units
@@ -93,9 +97,7 @@ impl ZonalGravity {
         let j2q2 = self.j2 * q2;
         let j3q3 = self.j3 * q2 * q;
         let s2 = sin_lat * sin_lat;
-        let radial = 1.0
-            - 1.5 * j2q2 * (3.0 * s2 - 1.0)
-            - 2.0 * j3q3 * sin_lat * (5.0 * s2 - 3.0);
+        let radial = 1.0 - 1.5 * j2q2 * (3.0 * s2 - 1.0) - 2.0 * j3q3 * sin_lat * (5.0 * s2 - 3.0);
         let north = cos_lat * (3.0 * j2q2 * sin_lat + 1.5 * j3q3 * (5.0 * s2 - 1.0));
         (-mu_r2 * radial, -mu_r2 * north)
     }
@@ -113,9 +115,9 @@ mod tests {
 
     fn grid() -> impl Iterator<Item = (f64, f64)> {
         let radii = [1.0, 1.01, 1.037, 1.2, 2.0, 7.5];
-        radii.into_iter().flat_map(|k| {
-            (-17..=17).map(move |i| (k * R, i as f64 * 5.0_f64.to_radians()))
-        })
+        radii
+            .into_iter()
+            .flat_map(|k| (-17..=17).map(move |i| (k * R, i as f64 * 5.0_f64.to_radians())))
     }
 
     /// Reference: central-difference gradient of `potential`, i.e. of the
@@ -133,14 +135,24 @@ mod tests {
                 let dr = 1e-5 * r;
                 let num_r = (g.potential(r + dr, lat) - g.potential(r - dr, lat)) / (2.0 * dr);
                 let dl = 1e-5;
-                let num_phi = (g.potential(r, lat + dl) - g.potential(r, lat - dl)) / (2.0 * dl) / r;
+                let num_phi =
+                    (g.potential(r, lat + dl) - g.potential(r, lat - dl)) / (2.0 * dl) / r;
                 let scale = MU / (r * r);
-                assert!(((gr - num_r) / scale).abs() < 1e-9, "g_r at r={r}, lat={lat}: {gr} vs {num_r}");
-                assert!(((gphi - num_phi) / scale).abs() < 1e-9, "g_phi at r={r}, lat={lat}: {gphi} vs {num_phi}");
+                assert!(
+                    ((gr - num_r) / scale).abs() < 1e-9,
+                    "g_r at r={r}, lat={lat}: {gr} vs {num_r}"
+                );
+                assert!(
+                    ((gphi - num_phi) / scale).abs() < 1e-9,
+                    "g_phi at r={r}, lat={lat}: {gphi} vs {num_phi}"
+                );
                 // Where g_φ is not ~0, also relative to itself: a 1e-11·μ/r²
                 // error over |g_φ| > 1e-6·μ/r² is < 1e-5.
                 if gphi.abs() > 1e-6 * scale {
-                    assert!(((gphi - num_phi) / gphi).abs() < 1e-5, "g_phi relative at r={r}, lat={lat}");
+                    assert!(
+                        ((gphi - num_phi) / gphi).abs() < 1e-5,
+                        "g_phi relative at r={r}, lat={lat}"
+                    );
                 }
             }
         }
@@ -217,10 +229,16 @@ mod tests {
         let g2 = ZonalGravity::new(MU, R, J2, J3, GravityModel::J2);
         let g3 = ZonalGravity::new(MU, R, J2, J3, GravityModel::J3);
         let lat: f64 = 0.4;
-        let (n, s) = (g2.acceleration(R, lat.sin(), lat.cos()), g2.acceleration(R, -lat.sin(), lat.cos()));
+        let (n, s) = (
+            g2.acceleration(R, lat.sin(), lat.cos()),
+            g2.acceleration(R, -lat.sin(), lat.cos()),
+        );
         assert_eq!(n.0, s.0);
         assert_eq!(n.1, -s.1);
-        let (n, s) = (g3.acceleration(R, lat.sin(), lat.cos()), g3.acceleration(R, -lat.sin(), lat.cos()));
+        let (n, s) = (
+            g3.acceleration(R, lat.sin(), lat.cos()),
+            g3.acceleration(R, -lat.sin(), lat.cos()),
+        );
         assert!(n.0 != s.0);
     }
 }
