@@ -2,8 +2,41 @@
 //! Hairer's initial step selection, stabilised PI step control and the
 //! 4th-order continuous extension (Hairer, Nørsett & Wanner, *Solving ODEs I*,
 //! §II.4–II.6; the constants of DOPRI5).
+//!
+//! Work accounting ([`Stats`]): every call of [`OdeSystem::rhs`] is counted.
+//! [`Dopri5::new`] makes 1 call (f(t0, x0)) plus 1 for the initial step
+//! selection when `initial_step` is `None`; every step attempt (accepted or
+//! rejected) makes 6 (stages 2–7, FSAL reuses stage 7 as the next stage 1);
+//! [`Dopri5::restart`] makes 1. Hence
+//! `rhs_evaluations = 6·(accepted + rejected) + 1 + [hinit] + restarts`.
 
-use super::{IntegratorError, OdeSystem};
+use super::tableau::*;
+use super::{DenseSegment, IntegratorError, OdeSystem};
+
+/// Safety factor on the optimal step size (DOPRI5's `SAFE` = 0.9, HNW I
+/// eq. (4.13)): aim slightly below the step that would give err = 1.
+const SAFETY: f64 = 0.9;
+/// Smallest ratio h_new/h (DOPRI5's `FAC1` = 0.2): never shrink by more than 5.
+const FAC_MIN: f64 = 0.2;
+/// Largest ratio h_new/h (DOPRI5's `FAC2` = 10): never grow by more than 10.
+const FAC_MAX: f64 = 10.0;
+/// PI (Lund) stabilisation exponent β (DOPRI5's `BETA` = 0.04, HNW II §IV.2
+/// and Gustafsson 1991): h_new = h·err^−(0.2−0.75β)·err_old^β.
+const BETA: f64 = 0.04;
+/// Exponent on the current error, 1/5 − 0.75β (DOPRI5's `EXPO1`).
+const EXPO1: f64 = 0.2 - 0.75 * BETA;
+/// Initial (and smallest) remembered previous error (DOPRI5's `FACOLD`
+/// = 1e-4): keeps err_old^β bounded when a step has a (near) zero error.
+const ERR_OLD_MIN: f64 = 1e-4;
+/// A step is stretched to land on `t_stop` when it falls short of it by less
+/// than 1 % (DOPRI5's `X+1.01*H-XEND` test): avoids a sliver last step.
+const STRETCH: f64 = 1.01;
+/// Step size underflow: |h| < 10·ε·|t| (|h| below ten ulps of t, where t + h
+/// no longer resolves the stages).
+const UNDERFLOW_ULPS: f64 = 10.0;
+/// Shrink factor after a step whose trial produced a non-finite state or
+/// derivative (the smallest allowed ratio, [`FAC_MIN`]).
+const NONFINITE_SHRINK: f64 = FAC_MIN;
 
 /// Integrator options. Tolerances are per component: the error of
 /// component i is measured against `atol[i] + rtol[i] * max(|x_old|, |x_new|)`.
@@ -19,11 +52,57 @@ pub struct Options<const N: usize> {
     pub initial_step: Option<f64>,
 }
 
+/// Default `max_steps` (as DOPRI5's `NMAX` default).
+const DEFAULT_MAX_STEPS: usize = 100_000;
+
 impl<const N: usize> Options<N> {
-    /// The same `rtol` and `atol` for every component.
+    /// The same `rtol` and `atol` for every component, `max_step` = ∞,
+    /// `max_steps` = 100 000, automatic initial step.
+    ///
+    /// ```
+    /// use acaps_core::integrator::Options;
+    /// let options = Options::<4>::uniform(1e-10, 1e-12);
+    /// assert_eq!(options.rtol, [1e-10; 4]);
+    /// assert_eq!(options.max_steps, 100_000);
+    /// ```
     pub fn uniform(rtol: f64, atol: f64) -> Self {
-        let _ = (rtol, atol);
-        todo!()
+        Self {
+            rtol: [rtol; N],
+            atol: [atol; N],
+            max_step: f64::INFINITY,
+            max_steps: DEFAULT_MAX_STEPS,
+            initial_step: None,
+        }
+    }
+
+    /// Checks every option; the first invalid one is reported.
+    fn validate(&self) -> Result<(), IntegratorError> {
+        const POSITIVE: &str = "must be finite and > 0";
+        for (field, values) in [("rtol", &self.rtol), ("atol", &self.atol)] {
+            if let Some(&value) = values.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
+                return Err(IntegratorError::InvalidOption { field, value, allowed: POSITIVE });
+            }
+        }
+        if !(self.max_step > 0.0) {
+            return Err(IntegratorError::InvalidOption {
+                field: "max_step",
+                value: self.max_step,
+                allowed: "must be > 0 (may be infinite)",
+            });
+        }
+        if self.max_steps == 0 {
+            return Err(IntegratorError::InvalidOption { field: "max_steps", value: 0.0, allowed: "must be ≥ 1" });
+        }
+        if let Some(h) = self.initial_step {
+            if !(h.is_finite() && h != 0.0) {
+                return Err(IntegratorError::InvalidOption {
+                    field: "initial_step",
+                    value: h,
+                    allowed: "must be finite and non-zero (its sign is ignored)",
+                });
+            }
+        }
+        Ok(())
     }
 }
 
@@ -36,15 +115,59 @@ pub struct Stats {
 }
 
 /// A Dormand–Prince 5(4) integration in progress (driven step by step).
+///
+/// ```
+/// use acaps_core::integrator::{Dopri5, OdeSystem, Options};
+/// /// x'' = −x as a first-order system.
+/// struct Oscillator;
+/// impl OdeSystem<2> for Oscillator {
+///     fn rhs(&mut self, _t: f64, x: &[f64; 2], dx: &mut [f64; 2]) {
+///         *dx = [x[1], -x[0]];
+///     }
+/// }
+/// let mut ode = Oscillator;
+/// let t_end = 3.0;
+/// let mut solver = Dopri5::new(&mut ode, 0.0, [1.0, 0.0], t_end, Options::uniform(1e-10, 1e-12))?;
+/// while solver.t() != t_end {
+///     solver.step(&mut ode, t_end)?; // lands exactly on t_end
+/// }
+/// assert!((solver.x()[0] - t_end.cos()).abs() < 1e-8);
+/// # Ok::<(), acaps_core::integrator::IntegratorError>(())
+/// ```
 #[derive(Debug, Clone)]
 pub struct Dopri5<const N: usize> {
-    _todo: [f64; N],
+    t: f64,
+    x: [f64; N],
+    /// f(t, x), the FSAL stage.
+    dx: [f64; N],
+    /// Dense output of the last accepted step (its r0 is x_prev).
+    segment: DenseSegment<N>,
+    /// Proposed |h| of the next step.
+    h_abs: f64,
+    /// +1 or −1: the integration direction (sign of t_end − t0; +1 if equal).
+    dir: f64,
+    options: Options<N>,
+    /// Previous accepted error norm, for the PI controller.
+    err_old: f64,
+    /// The last attempt was rejected: the next accepted step may not grow.
+    rejected_last: bool,
+    stats: Stats,
+}
+
+/// Index of the first non-finite component, if any.
+#[inline]
+fn first_non_finite<const N: usize>(v: &[f64; N]) -> Option<usize> {
+    v.iter().position(|x| !x.is_finite())
 }
 
 impl<const N: usize> Dopri5<N> {
     /// Starts an integration at `(t0, x0)` towards `t_end` (which fixes the
     /// direction and bounds the initial step). Evaluates f(t0, x0) and, if
     /// `options.initial_step` is `None`, selects the first step.
+    ///
+    /// Errors: [`IntegratorError::InvalidOption`] for invalid options or a
+    /// non-finite `t0`/`t_end`; [`IntegratorError::NonFiniteState`] if `x0`
+    /// or f(t0, x0) is not finite. See [`Dopri5`] for an example.
     pub fn new<S: OdeSystem<N>>(
         system: &mut S,
         t0: f64,
@@ -52,65 +175,324 @@ impl<const N: usize> Dopri5<N> {
         t_end: f64,
         options: Options<N>,
     ) -> Result<Self, IntegratorError> {
-        let _ = (system, t0, x0, t_end, options);
-        todo!()
+        options.validate()?;
+        for (field, value) in [("t0", t0), ("t_end", t_end)] {
+            if !value.is_finite() {
+                return Err(IntegratorError::InvalidOption { field, value, allowed: "must be finite" });
+            }
+        }
+        if let Some(component) = first_non_finite(&x0) {
+            return Err(IntegratorError::NonFiniteState { t: t0, component });
+        }
+        let dir = if t_end < t0 { -1.0 } else { 1.0 };
+        let mut stats = Stats::default();
+        let mut dx = [0.0; N];
+        system.rhs(t0, &x0, &mut dx);
+        stats.rhs_evaluations += 1;
+        if let Some(component) = first_non_finite(&dx) {
+            return Err(IntegratorError::NonFiniteState { t: t0, component });
+        }
+        // Bound on the first step: max_step and the span (if any).
+        let span = (t_end - t0).abs();
+        let h_max = if span > 0.0 { options.max_step.min(span) } else { options.max_step };
+        let h_abs = match options.initial_step {
+            Some(h) => h.abs().min(h_max),
+            None => {
+                stats.rhs_evaluations += 1;
+                hinit(system, t0, &x0, &dx, dir, h_max, &options)
+            }
+        };
+        Ok(Self {
+            t: t0,
+            x: x0,
+            dx,
+            segment: DenseSegment::point(t0, x0),
+            h_abs,
+            dir,
+            options,
+            err_old: ERR_OLD_MIN,
+            rejected_last: false,
+            stats,
+        })
     }
 
     /// Takes one accepted step, never beyond `t_stop` (the step is shortened
     /// to land on it exactly). After it, `t_prev()..=t()` is the step and
     /// `dense` is valid on it.
+    ///
+    /// Rejected attempts are retried internally. A step that would end less
+    /// than 1 % of its size before `t_stop` is stretched to land on it (as
+    /// DOPRI5 does), unless that would exceed `max_step`. When the step lands
+    /// on `t_stop`, `t()` is `t_stop` exactly.
+    ///
+    /// If `t() == t_stop` already, this is a no-op: `Ok(())`, and the last
+    /// step (`t_prev`, `dense`) is unchanged. A `t_stop` behind `t()` (against
+    /// the direction fixed in [`Dopri5::new`]) or non-finite is an
+    /// [`IntegratorError::InvalidOption`] (field `t_stop`).
+    ///
+    /// A trial that produces a non-finite state or derivative is rejected
+    /// and retried with a 5 times smaller step; if that goes on until the
+    /// step underflows, [`IntegratorError::NonFiniteState`] reports the
+    /// offending component (else [`IntegratorError::StepSizeUnderflow`]).
+    /// [`IntegratorError::TooManySteps`] once `max_steps` attempts were made.
+    /// The solver is left at the last accepted step on error.
     pub fn step<S: OdeSystem<N>>(&mut self, system: &mut S, t_stop: f64) -> Result<(), IntegratorError> {
-        let _ = (system, t_stop);
-        todo!()
+        if !t_stop.is_finite() || (t_stop - self.t) * self.dir < 0.0 {
+            return Err(IntegratorError::InvalidOption {
+                field: "t_stop",
+                value: t_stop,
+                allowed: "must be finite and not behind t in the integration direction",
+            });
+        }
+        if t_stop == self.t {
+            return Ok(());
+        }
+        let mut non_finite: Option<usize> = None;
+        loop {
+            let attempts = self.stats.steps_accepted + self.stats.steps_rejected;
+            if attempts >= self.options.max_steps {
+                return Err(IntegratorError::TooManySteps { t: self.t, max_steps: self.options.max_steps });
+            }
+            let remaining = (t_stop - self.t).abs();
+            let clipped = self.h_abs >= remaining
+                || (self.h_abs * STRETCH >= remaining && remaining <= self.options.max_step);
+            if !clipped && (self.h_abs < UNDERFLOW_ULPS * f64::EPSILON * self.t.abs() || self.h_abs < f64::MIN_POSITIVE)
+            {
+                return Err(match non_finite {
+                    Some(component) => IntegratorError::NonFiniteState { t: self.t, component },
+                    None => IntegratorError::StepSizeUnderflow { t: self.t, h: self.dir * self.h_abs },
+                });
+            }
+            let (t_new, h) = if clipped { (t_stop, t_stop - self.t) } else { (self.t + self.dir * self.h_abs, self.dir * self.h_abs) };
+            match self.attempt(system, t_new, h) {
+                Attempt::Accepted => return Ok(()),
+                Attempt::Rejected => {}
+                Attempt::NonFinite(component) => non_finite = Some(component),
+            }
+        }
+    }
+
+    /// One trial step of size `h` ending at `t_new`; on acceptance updates
+    /// the state, the dense output and the step proposal.
+    #[inline]
+    fn attempt<S: OdeSystem<N>>(&mut self, system: &mut S, t_new: f64, h: f64) -> Attempt {
+        let (t, x, k1) = (self.t, self.x, self.dx);
+        let mut y = [0.0; N];
+        let mut k2 = [0.0; N];
+        let mut k3 = [0.0; N];
+        let mut k4 = [0.0; N];
+        let mut k5 = [0.0; N];
+        let mut k6 = [0.0; N];
+        let mut k7 = [0.0; N];
+        for i in 0..N {
+            y[i] = x[i] + h * A21 * k1[i];
+        }
+        system.rhs(t + C2 * h, &y, &mut k2);
+        for i in 0..N {
+            y[i] = x[i] + h * (A31 * k1[i] + A32 * k2[i]);
+        }
+        system.rhs(t + C3 * h, &y, &mut k3);
+        for i in 0..N {
+            y[i] = x[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+        }
+        system.rhs(t + C4 * h, &y, &mut k4);
+        for i in 0..N {
+            y[i] = x[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+        }
+        system.rhs(t + C5 * h, &y, &mut k5);
+        for i in 0..N {
+            y[i] = x[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+        }
+        system.rhs(t_new, &y, &mut k6);
+        let mut x_new = [0.0; N];
+        for i in 0..N {
+            x_new[i] = x[i] + h * (B1 * k1[i] + B3 * k3[i] + B4 * k4[i] + B5 * k5[i] + B6 * k6[i]);
+        }
+        system.rhs(t_new, &x_new, &mut k7);
+        self.stats.rhs_evaluations += 6;
+
+        // Error norm (HNW I eq. (4.11)): RMS of err_i / sc_i.
+        let mut sum = 0.0;
+        for i in 0..N {
+            let e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+            let sc = self.options.atol[i] + self.options.rtol[i] * x[i].abs().max(x_new[i].abs());
+            sum += (e / sc) * (e / sc);
+        }
+        let err = (sum / N.max(1) as f64).sqrt();
+
+        if !err.is_finite() {
+            // NaN or ∞ in a stage: shrink hard and retry.
+            let component = first_non_finite(&x_new).or_else(|| first_non_finite(&k7)).unwrap_or(0);
+            self.stats.steps_rejected += 1;
+            self.rejected_last = true;
+            self.h_abs = h.abs() * NONFINITE_SHRINK;
+            return Attempt::NonFinite(component);
+        }
+
+        // Stabilised PI control (DOPRI5): fac = err^EXPO1 / err_old^β,
+        // h_new = h · SAFETY / fac, with h_new/h in [FAC_MIN, FAC_MAX].
+        let fac11 = err.powf(EXPO1);
+        if err <= 1.0 {
+            let fac = (fac11 / self.err_old.powf(BETA) / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
+            let mut h_new = (h.abs() / fac).min(self.options.max_step);
+            if self.rejected_last {
+                h_new = h_new.min(h.abs());
+            }
+            self.err_old = err.max(ERR_OLD_MIN);
+            self.rejected_last = false;
+            self.segment = DenseSegment::from_step(t, t_new, h, &x, &x_new, &k1, &k3, &k4, &k5, &k6, &k7);
+            self.t = t_new;
+            self.x = x_new;
+            self.dx = k7;
+            self.h_abs = h_new;
+            self.stats.steps_accepted += 1;
+            Attempt::Accepted
+        } else {
+            // Rejected: the plain (non-PI) estimate, shrink by at most 1/FAC_MIN.
+            self.h_abs = h.abs() / (fac11 / SAFETY).min(1.0 / FAC_MIN);
+            self.rejected_last = true;
+            self.stats.steps_rejected += 1;
+            Attempt::Rejected
+        }
     }
 
     /// Restarts at `(t, x)` after a discontinuity of the right-hand side
     /// (e.g. a guidance command change): re-evaluates f (the FSAL value is no
     /// longer valid) and keeps the current step size proposal.
+    ///
+    /// Afterwards `t_prev() == t()` and the dense output is the constant `x`
+    /// (a zero-length step). `t` may be any finite time (normally the current
+    /// one); the direction is unchanged. Errors: non-finite `t`
+    /// ([`IntegratorError::InvalidOption`]), non-finite `x` or f(t, x)
+    /// ([`IntegratorError::NonFiniteState`]); the solver is unchanged then.
     pub fn restart<S: OdeSystem<N>>(&mut self, system: &mut S, t: f64, x: [f64; N]) -> Result<(), IntegratorError> {
-        let _ = (system, t, x);
-        todo!()
+        if !t.is_finite() {
+            return Err(IntegratorError::InvalidOption { field: "t", value: t, allowed: "must be finite" });
+        }
+        if let Some(component) = first_non_finite(&x) {
+            return Err(IntegratorError::NonFiniteState { t, component });
+        }
+        let mut dx = [0.0; N];
+        system.rhs(t, &x, &mut dx);
+        self.stats.rhs_evaluations += 1;
+        if let Some(component) = first_non_finite(&dx) {
+            return Err(IntegratorError::NonFiniteState { t, component });
+        }
+        self.t = t;
+        self.x = x;
+        self.dx = dx;
+        self.segment = DenseSegment::point(t, x);
+        Ok(())
     }
 
     /// Current time (end of the last accepted step).
-    pub fn t(&self) -> f64 { todo!() }
+    #[inline]
+    pub fn t(&self) -> f64 {
+        self.t
+    }
     /// Current state.
-    pub fn x(&self) -> &[f64; N] { todo!() }
+    #[inline]
+    pub fn x(&self) -> &[f64; N] {
+        &self.x
+    }
     /// f(t, x) at the current point (the FSAL stage).
-    pub fn dx(&self) -> &[f64; N] { todo!() }
-    /// Start of the last accepted step.
-    pub fn t_prev(&self) -> f64 { todo!() }
+    #[inline]
+    pub fn dx(&self) -> &[f64; N] {
+        &self.dx
+    }
+    /// Start of the last accepted step (t0 before the first step).
+    #[inline]
+    pub fn t_prev(&self) -> f64 {
+        self.segment.t_start()
+    }
     /// State at the start of the last accepted step.
-    pub fn x_prev(&self) -> &[f64; N] { todo!() }
-    /// Proposed size of the next step.
-    pub fn step_size(&self) -> f64 { todo!() }
+    #[inline]
+    pub fn x_prev(&self) -> &[f64; N] {
+        self.segment.start_state()
+    }
+    /// Proposed size of the next step (signed: negative when integrating
+    /// backwards).
+    #[inline]
+    pub fn step_size(&self) -> f64 {
+        self.dir * self.h_abs
+    }
     /// Work counters so far.
-    pub fn stats(&self) -> Stats { todo!() }
+    #[inline]
+    pub fn stats(&self) -> Stats {
+        self.stats
+    }
     /// Dense output (4th-order continuous extension) at `t` in the last
     /// accepted step `[t_prev, t]`.
-    pub fn dense(&self, t: f64) -> [f64; N] { let _ = t; todo!() }
+    #[inline]
+    pub fn dense(&self, t: f64) -> [f64; N] {
+        self.segment.eval(t)
+    }
     /// One component of the dense output.
-    pub fn dense_component(&self, i: usize, t: f64) -> f64 { let _ = (i, t); todo!() }
+    #[inline]
+    pub fn dense_component(&self, i: usize, t: f64) -> f64 {
+        self.segment.eval_component(i, t)
+    }
     /// The dense output of the last accepted step as a value, so that a
     /// caller can keep the previous steps' interpolants (e.g. to maximise a
     /// function over two consecutive steps).
-    pub fn segment(&self) -> DenseSegment<N> { todo!() }
+    #[inline]
+    pub fn segment(&self) -> DenseSegment<N> {
+        self.segment
+    }
 }
 
-/// The continuous extension of one accepted step, valid on
-/// `[t_start, t_end]` (Copy: cheap to keep).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct DenseSegment<const N: usize> {
-    _todo: [f64; N],
+/// Outcome of one trial step.
+enum Attempt {
+    Accepted,
+    Rejected,
+    /// Rejected because a stage was not finite (first such component of the
+    /// new state or derivative).
+    NonFinite(usize),
 }
 
-impl<const N: usize> DenseSegment<N> {
-    /// Start of the step.
-    pub fn t_start(&self) -> f64 { todo!() }
-    /// End of the step.
-    pub fn t_end(&self) -> f64 { todo!() }
-    /// The interpolated state at `t` (4th order; exact at both ends).
-    pub fn eval(&self, t: f64) -> [f64; N] { let _ = t; todo!() }
-    /// One component at `t`.
-    pub fn eval_component(&self, i: usize, t: f64) -> f64 { let _ = (i, t); todo!() }
+/// Hairer's initial step (HNW I §II.4, "Starting step size"; DOPRI5's
+/// `HINIT`, order 5): h0 = 0.01·‖x0‖/‖f0‖, one explicit Euler step to
+/// estimate the second derivative, then h1 = (0.01/max(‖f'‖, ‖f0‖))^(1/5),
+/// h = min(100·h0, h1, h_max). Norms are scaled by atol + rtol·|x0| (not
+/// divided by N, as in DOPRI5). Makes one call of f.
+fn hinit<const N: usize, S: OdeSystem<N>>(
+    system: &mut S,
+    t0: f64,
+    x0: &[f64; N],
+    f0: &[f64; N],
+    dir: f64,
+    h_max: f64,
+    options: &Options<N>,
+) -> f64 {
+    let sk = |i: usize| options.atol[i] + options.rtol[i] * x0[i].abs();
+    let (mut dnf, mut dny) = (0.0, 0.0);
+    for i in 0..N {
+        dnf += (f0[i] / sk(i)).powi(2);
+        dny += (x0[i] / sk(i)).powi(2);
+    }
+    // 1e-10 / 1e-6: DOPRI5's thresholds below which ‖x0‖ or ‖f0‖ is "zero"
+    // and its fall-back first guess.
+    let mut h = if dnf <= 1e-10 || dny <= 1e-10 { 1e-6 } else { (dny / dnf).sqrt() * 0.01 };
+    h = h.min(h_max);
+    let mut x1 = [0.0; N];
+    for i in 0..N {
+        x1[i] = x0[i] + dir * h * f0[i];
+    }
+    let mut f1 = [0.0; N];
+    system.rhs(t0 + dir * h, &x1, &mut f1);
+    let mut der2 = 0.0;
+    for i in 0..N {
+        der2 += ((f1[i] - f0[i]) / sk(i)).powi(2);
+    }
+    let der2 = der2.sqrt() / h;
+    let der12 = der2.max(dnf.sqrt());
+    // 1e-15 / 1e-6 / 1e-3: DOPRI5's "no curvature" threshold and fall-back.
+    let h1 = if der12 <= 1e-15 { (h * 1e-3).max(1e-6) } else { (0.01 / der12).powf(1.0 / 5.0) };
+    let h = (100.0 * h).min(h1).min(h_max);
+    if h.is_finite() && h > 0.0 {
+        h
+    } else {
+        // Only if f(t0 + h, x1) was not finite and h_max is infinite.
+        1e-6
+    }
 }

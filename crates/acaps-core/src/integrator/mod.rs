@@ -13,10 +13,13 @@
 //! Every tuning constant is documented where it is defined.
 //! (Implementation: see the submodules.)
 
+mod dense;
 mod dopri5;
 mod events;
+mod tableau;
 
-pub use dopri5::{DenseSegment, Dopri5, Options, Stats};
+pub use dense::DenseSegment;
+pub use dopri5::{Dopri5, Options, Stats};
 pub use events::{find_root, integrate, Direction, Event, EventHit, Solution};
 
 use thiserror::Error;
