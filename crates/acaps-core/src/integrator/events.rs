@@ -1,11 +1,48 @@
 //! Events (scalar functions g(t, x) whose zeros are located on the dense
 //! output) and the all-at-once driver [`integrate`].
 
-use super::{DenseSegment, IntegratorError, OdeSystem, Options, Stats};
+use super::{DenseSegment, Dopri5, IntegratorError, OdeSystem, Options, Stats};
 
-/// Which sign changes of g count.
+/// Largest number of root-finder iterations (a safeguard only: Brent's
+/// method needs at most ~ (log2(h/t_tol))² evaluations, typically < 15).
+const MAX_ROOT_ITERATIONS: usize = 200;
+/// Event-time tolerance of [`integrate`], in ulps of the step's time scale
+/// max(|t_prev|, |t|, |h|): the root is located as tightly as the dense
+/// output's time argument can resolve (its accuracy is then that of the
+/// dense output, ~ the tolerances), at the price of a few g evaluations.
+const EVENT_T_TOL_ULPS: f64 = 4.0;
+
+/// Which sign changes of g count, **relative to the integration
+/// direction** (as in SciPy's `solve_ivp` and MATLAB's `odeset`): `Rising`
+/// means g goes from negative to non-negative *as the integration proceeds*
+/// (in increasing t forwards, in decreasing t backwards), `Falling` from
+/// positive to non-positive, `Both` either.
+///
+/// A sign change is counted between two consecutive step ends, with the
+/// value at the earlier end (in the integration direction) strictly
+/// non-zero: a g that is exactly zero at t0, or at the end of a step where
+/// its zero was already recorded, does not trigger again. Two zeros of the
+/// same g within one step cancel and are not seen.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Direction { Rising, Falling, Both }
+pub enum Direction {
+    Rising,
+    Falling,
+    Both,
+}
+
+impl Direction {
+    /// Does the change from `g_prev` (earlier end) to `g_curr` count?
+    #[inline]
+    fn crossed(self, g_prev: f64, g_curr: f64) -> bool {
+        let rising = g_prev < 0.0 && g_curr >= 0.0;
+        let falling = g_prev > 0.0 && g_curr <= 0.0;
+        match self {
+            Direction::Rising => rising,
+            Direction::Falling => falling,
+            Direction::Both => rising || falling,
+        }
+    }
+}
 
 /// An event: a zero of `g` crossed in `direction`; integration stops at the
 /// first terminal one.
@@ -41,6 +78,36 @@ pub struct Solution<const N: usize> {
 /// Locates a zero of `g` on a dense-output segment, given the values of g
 /// at the segment's ends (of opposite sign, or one of them zero), to
 /// |Δt| ≤ `t_tol` (bracketing root finder on the dense output).
+///
+/// Brent's method (Brent 1973, *Algorithms for Minimization without
+/// Derivatives*, ch. 4, `zeroin`): inverse quadratic interpolation and
+/// secant steps safeguarded by bisection, keeping a bracket at all times.
+/// The returned t is within `t_tol + 4ε|t|` of a sign change of
+/// `g(t, segment.eval(t))`. If `g_prev` is zero `t_start` is returned, if
+/// `g_curr` is zero `t_end`; if the ends do not bracket a zero (same strict
+/// sign, or a NaN), the end with the smaller |g| is returned.
+///
+/// ```
+/// use acaps_core::integrator::{find_root, Dopri5, OdeSystem, Options};
+/// struct Oscillator;
+/// impl OdeSystem<2> for Oscillator {
+///     fn rhs(&mut self, _t: f64, x: &[f64; 2], dx: &mut [f64; 2]) { *dx = [x[1], -x[0]]; }
+/// }
+/// let mut ode = Oscillator;
+/// let opts = Options { max_step: 1.0, ..Options::uniform(1e-12, 1e-12) };
+/// let mut solver = Dopri5::new(&mut ode, 0.0, [1.0, 0.0], 3.0, opts)?;
+/// let g = |_t: f64, x: &[f64; 2]| x[0];
+/// loop {
+///     let g_prev = solver.x()[0];
+///     solver.step(&mut ode, 3.0)?;
+///     if solver.x()[0] <= 0.0 {
+///         let t = find_root(&solver.segment(), &g, g_prev, solver.x()[0], 1e-13);
+///         assert!((t - std::f64::consts::FRAC_PI_2).abs() < 1e-10);
+///         break;
+///     }
+/// }
+/// # Ok::<(), acaps_core::integrator::IntegratorError>(())
+/// ```
 pub fn find_root<const N: usize>(
     segment: &DenseSegment<N>,
     g: &dyn Fn(f64, &[f64; N]) -> f64,
@@ -48,12 +115,109 @@ pub fn find_root<const N: usize>(
     g_curr: f64,
     t_tol: f64,
 ) -> f64 {
-    let _ = (segment, g, g_prev, g_curr, t_tol);
-    todo!()
+    let (mut a, mut b) = (segment.t_start(), segment.t_end());
+    let (mut fa, mut fb) = (g_prev, g_curr);
+    if fa == 0.0 {
+        return a;
+    }
+    if fb == 0.0 {
+        return b;
+    }
+    if !(fa < 0.0 && fb > 0.0 || fa > 0.0 && fb < 0.0) {
+        return if fa.abs() < fb.abs() { a } else { b };
+    }
+    let tol = t_tol.max(0.0);
+    let (mut c, mut fc) = (a, fa);
+    let mut d = b - a;
+    let mut e = d;
+    for _ in 0..MAX_ROOT_ITERATIONS {
+        // Keep b the best estimate, [b, c] the bracket.
+        if fc.abs() < fb.abs() {
+            a = b;
+            b = c;
+            c = a;
+            fa = fb;
+            fb = fc;
+            fc = fa;
+        }
+        let tol1 = 2.0 * f64::EPSILON * b.abs() + 0.5 * tol;
+        let xm = 0.5 * (c - b);
+        if xm.abs() <= tol1 || fb == 0.0 {
+            return b;
+        }
+        if e.abs() >= tol1 && fa.abs() > fb.abs() {
+            // Interpolate: secant if only two points, else inverse quadratic.
+            let s = fb / fa;
+            let (mut p, mut q);
+            if a == c {
+                p = 2.0 * xm * s;
+                q = 1.0 - s;
+            } else {
+                let qq = fa / fc;
+                let r = fb / fc;
+                p = s * (2.0 * xm * qq * (qq - r) - (b - a) * (r - 1.0));
+                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
+            }
+            if p > 0.0 {
+                q = -q;
+            } else {
+                p = -p;
+            }
+            if 2.0 * p < 3.0 * xm * q - (tol1 * q).abs() && p < (0.5 * e * q).abs() {
+                e = d;
+                d = p / q;
+            } else {
+                d = xm;
+                e = d;
+            }
+        } else {
+            d = xm;
+            e = d;
+        }
+        a = b;
+        fa = fb;
+        b += if d.abs() > tol1 { d } else { tol1.copysign(xm) };
+        fb = g(b, &segment.eval(b));
+        if (fb > 0.0) == (fc > 0.0) && fb != 0.0 {
+            c = a;
+            fc = fa;
+            d = b - a;
+            e = d;
+        }
+    }
+    b
 }
 
 /// Integrates from `(t0, x0)` to `t_end`, sampling the dense output at
 /// `output_times` (monotone, inside [t0, t_end]) and locating `events`.
+///
+/// * `output_times` must be monotone (non-strictly) in the integration
+///   direction and inside the closed interval between t0 and t_end, else
+///   [`IntegratorError::InvalidOption`] (field `output_times`). A time equal
+///   to t0 gives x0, one equal to a step end the step's state exactly.
+/// * Every event's g is evaluated at t0 and at each step end; sign changes
+///   (see [`Direction`]) are located on the step's dense output with
+///   [`find_root`] to a few ulps of t, and recorded in time order. At the
+///   first terminal hit the integration stops: `t_final`/`x_final` are the
+///   event's time and dense-output state, hits later in that step and
+///   output times after it are not produced.
+/// * `t_end == t0` returns at once (outputs at t0, no events).
+///
+/// ```
+/// use acaps_core::integrator::{integrate, Direction, Event, OdeSystem, Options};
+/// /// Exponential decay x' = −x.
+/// struct Decay;
+/// impl OdeSystem<1> for Decay {
+///     fn rhs(&mut self, _t: f64, x: &[f64; 1], dx: &mut [f64; 1]) { dx[0] = -x[0]; }
+/// }
+/// // Stop when x falls to one half: t = ln 2.
+/// let half = Event { g: Box::new(|_t, x: &[f64; 1]| x[0] - 0.5), direction: Direction::Falling, terminal: true };
+/// let sol = integrate(&mut Decay, 0.0, [1.0], 5.0, &[0.0, 0.5, 1.0], &[half], Options::uniform(1e-10, 1e-12))?;
+/// assert!((sol.t_final - 2f64.ln()).abs() < 1e-9);
+/// assert_eq!(sol.t, vec![0.0, 0.5]); // 1.0 is after the terminal event
+/// assert!((sol.x[1][0] - (-0.5f64).exp()).abs() < 1e-9);
+/// # Ok::<(), acaps_core::integrator::IntegratorError>(())
+/// ```
 pub fn integrate<const N: usize, S: OdeSystem<N>>(
     system: &mut S,
     t0: f64,
@@ -63,6 +227,82 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
     events: &[Event<'_, N>],
     options: Options<N>,
 ) -> Result<Solution<N>, IntegratorError> {
-    let _ = (system, t0, x0, t_end, output_times, events, options);
-    todo!()
+    let mut solver = Dopri5::new(system, t0, x0, t_end, options)?;
+    let dir = if t_end < t0 { -1.0 } else { 1.0 };
+    // Validate the output times: inside [t0, t_end] (in the integration
+    // direction) and monotone.
+    let mut last = t0;
+    for &to in output_times {
+        if !((to - last) * dir >= 0.0 && (t_end - to) * dir >= 0.0) {
+            return Err(IntegratorError::InvalidOption {
+                field: "output_times",
+                value: to,
+                allowed: "monotone in the integration direction and inside [t0, t_end]",
+            });
+        }
+        last = to;
+    }
+
+    let mut sol = Solution {
+        t: Vec::with_capacity(output_times.len()),
+        x: Vec::with_capacity(output_times.len()),
+        events: Vec::new(),
+        t_final: t0,
+        x_final: x0,
+        stats: solver.stats(),
+    };
+    let mut next_out = 0;
+    while next_out < output_times.len() && output_times[next_out] == t0 {
+        sol.t.push(t0);
+        sol.x.push(x0);
+        next_out += 1;
+    }
+    let mut g_prev: Vec<f64> = events.iter().map(|ev| (ev.g)(t0, &x0)).collect();
+    let mut g_curr = g_prev.clone();
+    let mut hits: Vec<(f64, usize)> = Vec::new();
+
+    while solver.t() != t_end {
+        solver.step(system, t_end)?;
+        let (t_prev, t, x) = (solver.t_prev(), solver.t(), *solver.x());
+        let segment = solver.segment();
+        let state_at = |tq: f64| if tq == t { x } else { segment.eval(tq) };
+
+        hits.clear();
+        let t_tol = EVENT_T_TOL_ULPS * f64::EPSILON * t_prev.abs().max(t.abs()).max((t - t_prev).abs());
+        for (k, ev) in events.iter().enumerate() {
+            g_curr[k] = (ev.g)(t, &x);
+            if ev.direction.crossed(g_prev[k], g_curr[k]) {
+                hits.push((find_root(&segment, &*ev.g, g_prev[k], g_curr[k], t_tol), k));
+            }
+        }
+        // Time order along the integration, then event index.
+        hits.sort_by(|p, q| ((p.0 - t_prev) * dir).total_cmp(&((q.0 - t_prev) * dir)).then(p.1.cmp(&q.1)));
+        let mut terminal_at = None;
+        for &(th, k) in &hits {
+            sol.events.push(EventHit { index: k, t: th, x: state_at(th) });
+            if events[k].terminal {
+                terminal_at = Some(th);
+                break;
+            }
+        }
+
+        let t_limit = terminal_at.unwrap_or(t);
+        while next_out < output_times.len() && (output_times[next_out] - t_limit) * dir <= 0.0 {
+            let to = output_times[next_out];
+            sol.t.push(to);
+            sol.x.push(state_at(to));
+            next_out += 1;
+        }
+        if let Some(th) = terminal_at {
+            sol.t_final = th;
+            sol.x_final = state_at(th);
+            sol.stats = solver.stats();
+            return Ok(sol);
+        }
+        std::mem::swap(&mut g_prev, &mut g_curr);
+    }
+    sol.t_final = solver.t();
+    sol.x_final = *solver.x();
+    sol.stats = solver.stats();
+    Ok(sol)
 }
