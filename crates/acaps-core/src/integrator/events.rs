@@ -306,3 +306,115 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
     sol.stats = solver.stats();
     Ok(sol)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// x'' = −x, x(0) = 1, x'(0) = 0: x = cos t, x' = −sin t.
+    struct Oscillator;
+    impl OdeSystem<2> for Oscillator {
+        fn rhs(&mut self, _t: f64, x: &[f64; 2], dx: &mut [f64; 2]) {
+            *dx = [x[1], -x[0]];
+        }
+    }
+
+    /// x' = 1: the dense output is exact (linear), so find_root is tested
+    /// alone. Reference: the closed-form zero of a cubic g(t) on x = t.
+    #[test]
+    fn find_root_converges_on_exact_segment() {
+        struct Unit;
+        impl OdeSystem<1> for Unit {
+            fn rhs(&mut self, _t: f64, _x: &[f64; 1], dx: &mut [f64; 1]) {
+                dx[0] = 1.0;
+            }
+        }
+        let opts = Options { initial_step: Some(1.0), ..Options::uniform(1e-6, 1e-6) };
+        let mut s = Dopri5::new(&mut Unit, 0.0, [0.0], 1.0, opts).unwrap();
+        s.step(&mut Unit, 1.0).unwrap();
+        assert_eq!(s.t(), 1.0);
+        let seg = s.segment();
+        // (t − 0.3)·(t² + 1): single simple zero at 0.3; and a flat one.
+        let g = |_t: f64, x: &[f64; 1]| (x[0] - 0.3) * (x[0] * x[0] + 1.0);
+        let t = find_root(&seg, &g, g(0.0, &[0.0]), g(1.0, &[1.0]), 1e-14);
+        assert!((t - 0.3).abs() <= 1e-14 + 4.0 * f64::EPSILON, "{t}");
+        let flat = |_t: f64, x: &[f64; 1]| (x[0] - 0.7).powi(3);
+        let t = find_root(&seg, &flat, flat(0.0, &[0.0]), flat(1.0, &[1.0]), 1e-12);
+        assert!((t - 0.7).abs() <= 1e-12, "{t}");
+        // Ends: zero at an end returns it; no bracket returns the smaller |g|.
+        assert_eq!(find_root(&seg, &g, 0.0, 1.0, 1e-12), 0.0);
+        assert_eq!(find_root(&seg, &g, -1.0, 0.0, 1e-12), 1.0);
+        assert_eq!(find_root(&seg, &g, 2.0, 1.0, 1e-12), 1.0);
+    }
+
+    #[test]
+    fn direction_filters() {
+        use Direction::*;
+        assert!(Rising.crossed(-1.0, 1.0) && Rising.crossed(-1.0, 0.0) && !Rising.crossed(1.0, -1.0));
+        assert!(Falling.crossed(1.0, -1.0) && Falling.crossed(1.0, 0.0) && !Falling.crossed(-1.0, 1.0));
+        assert!(Both.crossed(1.0, -1.0) && Both.crossed(-1.0, 1.0));
+        // A zero at the earlier end never counts (g(t0) = 0, or a zero
+        // already recorded at the previous step end).
+        assert!(!Rising.crossed(0.0, 1.0) && !Falling.crossed(0.0, -1.0) && !Both.crossed(0.0, 1.0));
+    }
+
+    /// Reference: cos t falls through zero at π/2 and rises at 3π/2.
+    /// Tolerance 1e-10: the dense output error at rtol = atol = 1e-12 is
+    /// ~1e-12, and the root is located to a few ulps of t.
+    #[test]
+    fn oscillator_events_and_terminal_stop() {
+        let opts = Options::uniform(1e-12, 1e-12);
+        let events = [
+            Event { g: Box::new(|_t, x: &[f64; 2]| x[0]), direction: Direction::Falling, terminal: false },
+            Event { g: Box::new(|_t, x: &[f64; 2]| x[0]), direction: Direction::Rising, terminal: true },
+        ];
+        let outs = [0.0, 1.0, 4.0, 5.0, 6.0];
+        let sol = integrate(&mut Oscillator, 0.0, [1.0, 0.0], 10.0, &outs, &events, opts).unwrap();
+        let pi = std::f64::consts::PI;
+        assert_eq!(sol.events.len(), 2);
+        assert_eq!(sol.events[0].index, 0);
+        assert!((sol.events[0].t - pi / 2.0).abs() < 1e-10, "{:?}", sol.events[0]);
+        assert_eq!(sol.events[1].index, 1);
+        let err = (sol.events[1].t - 1.5 * pi).abs();
+        println!("oscillator event errors: {:.2e} {err:.2e}", (sol.events[0].t - pi / 2.0).abs());
+        assert!(err < 1e-10);
+        assert_eq!(sol.t_final, sol.events[1].t);
+        assert!(sol.x_final[0].abs() < 1e-10 && (sol.x_final[1] - 1.0).abs() < 1e-10);
+        // 5 and 6 lie after the terminal event at 3π/2 ≈ 4.71.
+        assert_eq!(sol.t, vec![0.0, 1.0, 4.0]);
+        assert_eq!(sol.x[0], [1.0, 0.0]);
+        assert!((sol.x[2][0] - 4f64.cos()).abs() < 1e-10);
+    }
+
+    /// g = x' = −sin t is exactly zero at t0 = 0 and must not fire there;
+    /// its next zero (rising, at π) must. Backwards, from 0 to −2π, the
+    /// direction is relative to the integration: x' = −sin t goes from + to
+    /// − at t = −π as t decreases, a Falling event there.
+    #[test]
+    fn zero_at_t0_does_not_fire_and_backward_direction() {
+        let opts = Options::uniform(1e-12, 1e-12);
+        let ev = || [Event { g: Box::new(|_t, x: &[f64; 2]| x[1]), direction: Direction::Both, terminal: false }];
+        let pi = std::f64::consts::PI;
+        let sol = integrate(&mut Oscillator, 0.0, [1.0, 0.0], 4.0, &[], &ev(), opts.clone()).unwrap();
+        assert_eq!(sol.events.len(), 1);
+        assert!((sol.events[0].t - pi).abs() < 1e-10);
+        assert_eq!(sol.t_final, 4.0);
+
+        let falling = [Event { g: Box::new(|_t, x: &[f64; 2]| x[1]), direction: Direction::Falling, terminal: false }];
+        let sol = integrate(&mut Oscillator, 0.0, [1.0, 0.0], -2.0 * pi - 0.5, &[-1.0, -2.0], &falling, opts).unwrap();
+        assert_eq!(sol.events.len(), 1);
+        assert!((sol.events[0].t + pi).abs() < 1e-10, "{:?}", sol.events);
+        assert!((sol.x[1][0] - (-2f64).cos()).abs() < 1e-10);
+    }
+
+    #[test]
+    fn output_times_are_validated() {
+        let opts = Options::uniform(1e-8, 1e-8);
+        for outs in [&[0.5, 0.2][..], &[1.5], &[-0.1]] {
+            let r = integrate(&mut Oscillator, 0.0, [1.0, 0.0], 1.0, outs, &[], opts.clone());
+            assert!(matches!(r, Err(IntegratorError::InvalidOption { field: "output_times", .. })), "{outs:?}");
+        }
+        let sol = integrate(&mut Oscillator, 0.0, [1.0, 0.0], 1.0, &[1.0], &[], opts).unwrap();
+        assert_eq!((sol.t[0], sol.x[0]), (1.0, sol.x_final));
+    }
+}
