@@ -83,7 +83,7 @@ impl<const N: usize> Options<N> {
                 return Err(IntegratorError::InvalidOption { field, value, allowed: POSITIVE });
             }
         }
-        if !(self.max_step > 0.0) {
+        if self.max_step.is_nan() || self.max_step <= 0.0 {
             return Err(IntegratorError::InvalidOption {
                 field: "max_step",
                 value: self.max_step,

@@ -47,6 +47,9 @@ impl Direction {
 /// An event: a zero of `g` crossed in `direction`; integration stops at the
 /// first terminal one.
 pub struct Event<'a, const N: usize> {
+    /// g(t, x); a zero of it is the event.
+    // The type is the public interface as specified; spelled out on purpose.
+    #[allow(clippy::type_complexity)]
     pub g: Box<dyn Fn(f64, &[f64; N]) -> f64 + 'a>,
     pub direction: Direction,
     pub terminal: bool,
