@@ -1,0 +1,332 @@
+//! The serde mirror of a mission file, and the key schema that the first
+//! pass checks the raw TOML against (so that every unknown key and type
+//! error is reported at once, before serde sees the file).
+//!
+//! Keep [`ROOT`] and the structs in step: the unit test
+//! `schema_matches_serde_structs` deserializes a file with every schema key.
+
+use serde::Deserialize;
+
+use super::suggest;
+use super::validate::{fmt_value, Problems};
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct MissionFile {
+    pub name: Option<String>,
+    pub planet: Option<PlanetFile>,
+    pub atmosphere: Option<AtmosphereFile>,
+    pub vehicle: Option<VehicleFile>,
+    pub heating: Option<HeatingFile>,
+    pub entry: Option<EntryFile>,
+    pub guidance: Option<GuidanceFile>,
+    pub simulation: Option<SimulationFile>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct PlanetFile {
+    pub preset: Option<String>,
+    pub radius_m: Option<f64>,
+    pub mu_m3_s2: Option<f64>,
+    pub rotation_rad_s: Option<f64>,
+    pub j2: Option<f64>,
+    pub j3: Option<f64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct AtmosphereFile {
+    pub exponential: Option<ExponentialFile>,
+    pub table: Option<String>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct ExponentialFile {
+    pub density_kg_m3: Option<f64>,
+    pub reference_altitude_m: Option<f64>,
+    pub scale_height_m: Option<f64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct VehicleFile {
+    pub mass_kg: Option<f64>,
+    pub area_m2: Option<f64>,
+    pub cl: Option<f64>,
+    pub cd: Option<f64>,
+    pub cd0: Option<f64>,
+    pub drag_polar_k: Option<f64>,
+    pub nose_radius_m: Option<f64>,
+    pub isp_s: Option<f64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct HeatingFile {
+    pub coefficient: Option<f64>,
+    pub density_exponent: Option<f64>,
+    pub velocity_exponent: Option<f64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct EntryFile {
+    pub altitude_m: Option<f64>,
+    pub latitude_deg: Option<f64>,
+    pub longitude_deg: Option<f64>,
+    pub speed_m_s: Option<f64>,
+    pub flight_path_angle_deg: Option<f64>,
+    pub heading_deg: Option<f64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct GuidanceFile {
+    pub bank_deg: Option<f64>,
+    pub alpha_deg: Option<f64>,
+    pub thrust_n: Option<f64>,
+    pub schedule: Option<Vec<NodeFile>>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct NodeFile {
+    pub time_s: Option<f64>,
+    pub bank_deg: Option<f64>,
+    pub alpha_deg: Option<f64>,
+    pub thrust_n: Option<f64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct SimulationFile {
+    pub fidelity: Option<i64>,
+    pub gravity: Option<String>,
+    pub rotating: Option<bool>,
+    pub atmosphere: Option<String>,
+    pub duration_s: Option<f64>,
+    pub interface_altitude_m: Option<f64>,
+    pub output_step_s: Option<f64>,
+    pub rtol: Option<f64>,
+    pub local_mean_solar_time_h: Option<f64>,
+}
+
+/// The TOML type a key must have.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Kind {
+    /// Float or integer (an integer is converted to a float).
+    Number,
+    Integer,
+    Text,
+    Boolean,
+    Table(&'static [Key]),
+    TableArray(&'static [Key]),
+}
+
+impl Kind {
+    fn expected(self) -> &'static str {
+        match self {
+            Kind::Number => "a number",
+            Kind::Integer => "an integer",
+            Kind::Text => "a string",
+            Kind::Boolean => "true or false",
+            Kind::Table(_) => "a table",
+            Kind::TableArray(_) => "an array of tables",
+        }
+    }
+}
+
+/// One allowed key.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Key {
+    pub name: &'static str,
+    pub kind: Kind,
+}
+
+const fn key(name: &'static str, kind: Kind) -> Key {
+    Key { name, kind }
+}
+
+use Kind::{Boolean, Integer, Number, Table, TableArray, Text};
+
+const PLANET: &[Key] = &[
+    key("preset", Text),
+    key("radius_m", Number),
+    key("mu_m3_s2", Number),
+    key("rotation_rad_s", Number),
+    key("j2", Number),
+    key("j3", Number),
+];
+const EXPONENTIAL: &[Key] = &[key("density_kg_m3", Number), key("reference_altitude_m", Number), key("scale_height_m", Number)];
+const ATMOSPHERE: &[Key] = &[key("exponential", Table(EXPONENTIAL)), key("table", Text)];
+const VEHICLE: &[Key] = &[
+    key("mass_kg", Number),
+    key("area_m2", Number),
+    key("cl", Number),
+    key("cd", Number),
+    key("cd0", Number),
+    key("drag_polar_k", Number),
+    key("nose_radius_m", Number),
+    key("isp_s", Number),
+];
+const HEATING: &[Key] = &[key("coefficient", Number), key("density_exponent", Number), key("velocity_exponent", Number)];
+const ENTRY: &[Key] = &[
+    key("altitude_m", Number),
+    key("latitude_deg", Number),
+    key("longitude_deg", Number),
+    key("speed_m_s", Number),
+    key("flight_path_angle_deg", Number),
+    key("heading_deg", Number),
+];
+const NODE: &[Key] = &[key("time_s", Number), key("bank_deg", Number), key("alpha_deg", Number), key("thrust_n", Number)];
+const GUIDANCE: &[Key] = &[key("bank_deg", Number), key("alpha_deg", Number), key("thrust_n", Number), key("schedule", TableArray(NODE))];
+const SIMULATION: &[Key] = &[
+    key("fidelity", Integer),
+    key("gravity", Text),
+    key("rotating", Boolean),
+    key("atmosphere", Text),
+    key("duration_s", Number),
+    key("interface_altitude_m", Number),
+    key("output_step_s", Number),
+    key("rtol", Number),
+    key("local_mean_solar_time_h", Number),
+];
+/// Every table and key a mission file may contain.
+pub(crate) const ROOT: &[Key] = &[
+    key("name", Text),
+    key("planet", Table(PLANET)),
+    key("atmosphere", Table(ATMOSPHERE)),
+    key("vehicle", Table(VEHICLE)),
+    key("heating", Table(HEATING)),
+    key("entry", Table(ENTRY)),
+    key("guidance", Table(GUIDANCE)),
+    key("simulation", Table(SIMULATION)),
+];
+
+fn found(value: &toml::Value) -> &'static str {
+    match value {
+        toml::Value::String(_) => "a string",
+        toml::Value::Integer(_) => "an integer",
+        toml::Value::Float(_) => "a float",
+        toml::Value::Boolean(_) => "a boolean",
+        toml::Value::Datetime(_) => "a date-time",
+        toml::Value::Array(_) => "an array",
+        toml::Value::Table(_) => "a table",
+    }
+}
+
+fn join(prefix: &str, name: &str) -> String {
+    if prefix.is_empty() {
+        name.to_string()
+    } else {
+        format!("{prefix}.{name}")
+    }
+}
+
+/// Checks `table` against `schema`: reports and removes every unknown key
+/// and every value of the wrong type (so that serde then sees only keys it
+/// accepts and the other problems can still be found), converts integers
+/// given for numbers to floats, and recurses into sub-tables.
+pub(crate) fn check_keys(table: &mut toml::Table, schema: &[Key], prefix: &str, problems: &mut Problems) {
+    let names: Vec<&str> = schema.iter().map(|k| k.name).collect();
+    let keys: Vec<String> = table.keys().cloned().collect();
+    for name in keys {
+        let field = join(prefix, &name);
+        let Some(spec) = schema.iter().find(|k| k.name == name) else {
+            let what = match (prefix.is_empty(), table.get(&name)) {
+                (true, Some(toml::Value::Table(_))) => "unknown table".to_string(),
+                (true, _) => "unknown top-level key".to_string(),
+                (false, _) => format!("unknown key in [{prefix}]"),
+            };
+            let value = table.get(&name).map(fmt_value).unwrap_or_default();
+            problems.push(&field, value, format!("{what}; {}", suggest::hint(&name, &names)));
+            table.remove(&name);
+            continue;
+        };
+        let Some(value) = table.get_mut(&name) else { continue };
+        let ok = match (spec.kind, &mut *value) {
+            (Kind::Number, toml::Value::Float(_)) => true,
+            (Kind::Number, toml::Value::Integer(i)) => {
+                *value = toml::Value::Float(*i as f64);
+                true
+            }
+            (Kind::Integer, toml::Value::Integer(_)) | (Kind::Text, toml::Value::String(_)) | (Kind::Boolean, toml::Value::Boolean(_)) => true,
+            (Kind::Table(sub), toml::Value::Table(t)) => {
+                check_keys(t, sub, &field, problems);
+                true
+            }
+            (Kind::TableArray(sub), toml::Value::Array(items)) => {
+                let mut all_tables = true;
+                for (i, item) in items.iter_mut().enumerate() {
+                    let item_field = format!("{field}[{i}]");
+                    match item {
+                        toml::Value::Table(t) => check_keys(t, sub, &item_field, problems),
+                        other => {
+                            let msg = format!("expected a table such as {{ time_s = 0, bank_deg = 0 }}, found {}", found(other));
+                            problems.push(&item_field, fmt_value(other), msg);
+                            all_tables = false;
+                        }
+                    }
+                }
+                all_tables
+            }
+            (kind, other) => {
+                let msg = format!("expected {}, found {}", kind.expected(), found(other));
+                problems.push(&field, fmt_value(other), msg);
+                false
+            }
+        };
+        if !ok {
+            table.remove(&name);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A table holding every key of `schema` with a value of its kind.
+    fn full(schema: &[Key]) -> toml::Table {
+        let mut t = toml::Table::new();
+        for k in schema {
+            let v = match k.kind {
+                Kind::Number => toml::Value::Float(1.0),
+                Kind::Integer => toml::Value::Integer(1),
+                Kind::Text => toml::Value::String("x".into()),
+                Kind::Boolean => toml::Value::Boolean(true),
+                Kind::Table(sub) => toml::Value::Table(full(sub)),
+                Kind::TableArray(sub) => toml::Value::Array(vec![toml::Value::Table(full(sub))]),
+            };
+            t.insert(k.name.to_string(), v);
+        }
+        t
+    }
+
+    #[test]
+    fn schema_matches_serde_structs() {
+        // deny_unknown_fields makes this fail if the schema has a key the structs lack.
+        let parsed: Result<MissionFile, _> = toml::Value::Table(full(ROOT)).try_into();
+        assert!(parsed.is_ok(), "{parsed:?}");
+        let f = parsed.unwrap_or_default();
+        assert_eq!(f.simulation.and_then(|s| s.fidelity), Some(1));
+        assert_eq!(f.guidance.and_then(|g| g.schedule).map(|s| s.len()), Some(1));
+    }
+
+    #[test]
+    fn unknown_and_mistyped_keys_are_reported_and_removed() {
+        let mut t: toml::Table = toml::from_str("[vehicle]\nmass = 5\narea_m2 = \"big\"\ncl = 1\n[vehicel]\nx = 1\n").unwrap_or_default();
+        let mut p = Problems::default();
+        check_keys(&mut t, ROOT, "", &mut p);
+        let fields: Vec<&str> = p.list().iter().map(|p| p.field.as_str()).collect();
+        assert_eq!(fields, ["vehicle.mass", "vehicle.area_m2", "vehicel"]);
+        assert!(p.list()[0].message.contains("did you mean `mass_kg`?"));
+        assert!(p.list()[1].message.contains("expected a number, found a string"));
+        assert!(p.list()[2].message.contains("unknown table; did you mean `vehicle`?"));
+        let v = t.get("vehicle").and_then(|v| v.as_table()).cloned().unwrap_or_default();
+        assert_eq!(v.len(), 1);
+        assert_eq!(v.get("cl"), Some(&toml::Value::Float(1.0)));
+    }
+}

@@ -1,0 +1,234 @@
+//! Mission files (TOML, serde) and their validation.
+//!
+//! A mission file is parsed into [`MissionFile`] (the serde mirror of the
+//! TOML, `deny_unknown_fields`), merged with the planet preset, and turned
+//! into a [`Mission`] by one validation pass that reports every problem it
+//! finds with the field name, the value and what is allowed.
+//! The keys are those of `missions/mars2007.toml`; see `docs/mission-format.md`.
+
+use std::path::{Path, PathBuf};
+
+use thiserror::Error;
+
+mod build;
+mod file;
+mod suggest;
+mod validate;
+
+pub use build::{DEFAULT_DURATION_S, DEFAULT_FIDELITY, DEFAULT_LMST_H, DEFAULT_OUTPUT_STEP_S, DEFAULT_RTOL};
+pub use validate::{equivalent_over_pole, RTOL_RANGE};
+use validate::Problems;
+
+use crate::atmosphere::{Atmosphere, Exponential, Table};
+use crate::dynamics::{AtmosphereKind, Models};
+use crate::guidance::{Command, ScheduledGuidance};
+use crate::planet::Planet;
+use crate::vehicle::{Heating, Vehicle};
+
+/// One problem found in a mission.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Problem {
+    /// Dotted field name, e.g. `vehicle.mass_kg`.
+    pub field: String,
+    /// The offending value as written (or a description).
+    pub value: String,
+    /// What is allowed, and hints ("did you mean", equivalent state).
+    pub message: String,
+}
+
+impl std::fmt::Display for Problem {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} = {}: {}", self.field, self.value, self.message)
+    }
+}
+
+/// Why a mission could not be loaded.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum MissionError {
+    #[error("cannot read mission file {path}: {message}")]
+    Io { path: String, message: String },
+    #[error("{source_name}: TOML syntax error: {message}")]
+    Syntax { source_name: String, message: String },
+    #[error("{source_name}: {} problem(s):\n{}", problems.len(), problems.iter().map(|p| format!("  - {p}")).collect::<Vec<_>>().join("\n"))]
+    Invalid { source_name: String, problems: Vec<Problem> },
+}
+
+/// The entry state, SI and degrees, as the mission file gives it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EntryState {
+    pub altitude_m: f64,
+    pub latitude_deg: f64,
+    pub longitude_deg: f64,
+    /// Speed relative to the rotating planet, m/s.
+    pub speed_m_s: f64,
+    pub flight_path_angle_deg: f64,
+    /// Azimuth of the relative velocity, clockwise from north, deg.
+    pub heading_deg: f64,
+}
+
+/// Open-loop guidance given by a mission file.
+#[derive(Debug, Clone, PartialEq)]
+pub enum GuidanceSpec {
+    Constant(Command),
+    Schedule(ScheduledGuidance),
+}
+
+/// `[simulation]`: models and numerics.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimulationSettings {
+    /// The models in force (from the fidelity degree and the overrides).
+    pub models: Models,
+    /// The fidelity degree given (1–5), if the models are exactly a preset.
+    pub fidelity: Option<u8>,
+    /// Time limit (ACAPS `tsim`), s.
+    pub duration_s: f64,
+    /// Atmospheric interface altitude, m (exit is climbing through it).
+    pub interface_altitude_m: f64,
+    /// Output sampling step, s.
+    pub output_step_s: f64,
+    /// Relative tolerance (absolute tolerance = rtol in canonical units).
+    pub rtol: f64,
+    /// Local mean solar time at the entry point, h (for lighting in plots).
+    pub local_mean_solar_time_h: f64,
+}
+
+/// A validated mission, ready to fly.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mission {
+    pub name: String,
+    pub planet: Planet,
+    /// Exponential model (given, or the preset's).
+    pub exponential: Exponential,
+    /// Table model (given, or the preset's default), if any.
+    pub table: Option<Table>,
+    pub vehicle: Vehicle,
+    pub heating: Heating,
+    pub entry: EntryState,
+    pub guidance: GuidanceSpec,
+    pub simulation: SimulationSettings,
+    /// The file it came from, if any.
+    pub source: Option<PathBuf>,
+}
+
+impl Mission {
+    /// Reads and validates a mission file. Table paths are relative to it.
+    ///
+    /// ```no_run
+    /// let m = acaps_core::mission::Mission::from_file("missions/mars2007.toml")?;
+    /// assert_eq!(m.entry.heading_deg, 270.0);
+    /// # Ok::<(), acaps_core::mission::MissionError>(())
+    /// ```
+    pub fn from_file(path: impl AsRef<Path>) -> Result<Self, MissionError> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|e| MissionError::Io { path: path.display().to_string(), message: e.to_string() })?;
+        let base_dir = match path.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d,
+            _ => Path::new("."),
+        };
+        let mut mission = Self::from_toml_str(&text, &path.display().to_string(), base_dir)?;
+        mission.source = Some(path.to_path_buf());
+        Ok(mission)
+    }
+
+    /// Parses and validates mission TOML; relative table paths resolve
+    /// against `base_dir`. `source_name` is used in messages.
+    ///
+    /// Every problem is reported in one [`MissionError::Invalid`]: unknown
+    /// keys (with a suggestion), wrong types, missing keys, unknown names
+    /// and out-of-range values.
+    ///
+    /// ```
+    /// use acaps_core::mission::{Mission, MissionError};
+    /// let err = Mission::from_toml_str("name = \"x\"\n[vehicle]\nmas_kg = 5\n", "demo.toml", ".".as_ref()).unwrap_err();
+    /// let MissionError::Invalid { problems, .. } = err else { panic!() };
+    /// assert!(problems.iter().any(|p| p.field == "vehicle.mas_kg" && p.message.contains("did you mean `mass_kg`?")));
+    /// ```
+    pub fn from_toml_str(text: &str, source_name: &str, base_dir: &Path) -> Result<Self, MissionError> {
+        let mut table: toml::Table = toml::from_str(text).map_err(|e| MissionError::Syntax { source_name: source_name.to_string(), message: syntax_message(text, &e) })?;
+        let mut problems = Problems::default();
+        file::check_keys(&mut table, file::ROOT, "", &mut problems);
+        // After check_keys only known keys of the right type remain, so this
+        // cannot fail; if it does, say so rather than panic.
+        let parsed: file::MissionFile = match toml::Value::Table(table).try_into() {
+            Ok(f) => f,
+            Err(e) => {
+                problems.push("(file)", "", format!("internal error, please report: {e}"));
+                file::MissionFile::default()
+            }
+        };
+        let mission = build::build(parsed, base_dir, &mut problems);
+        validate::check_mission(&mut problems, &mission);
+        if problems.is_empty() {
+            Ok(mission)
+        } else {
+            Err(MissionError::Invalid { source_name: source_name.to_string(), problems: problems.into_vec() })
+        }
+    }
+
+    /// Re-checks the ranges of every field (after a program changed them,
+    /// e.g. a command-line override), reporting every problem.
+    ///
+    /// ```no_run
+    /// let mut m = acaps_core::mission::Mission::from_file("missions/mars2007.toml")?;
+    /// m.entry.flight_path_angle_deg = -95.0;
+    /// assert!(m.validate().is_err());
+    /// # Ok::<(), acaps_core::mission::MissionError>(())
+    /// ```
+    pub fn validate(&self) -> Result<(), MissionError> {
+        let mut problems = Problems::default();
+        validate::check_mission(&mut problems, self);
+        if problems.is_empty() {
+            Ok(())
+        } else {
+            Err(MissionError::Invalid { source_name: self.source_name(), problems: problems.into_vec() })
+        }
+    }
+
+    /// The atmosphere the models select (table or exponential).
+    pub fn atmosphere(&self) -> Result<Atmosphere, MissionError> {
+        match self.simulation.models.atmosphere {
+            AtmosphereKind::Exponential => Ok(Atmosphere::Exponential(self.exponential)),
+            AtmosphereKind::Table => match &self.table {
+                Some(t) => Ok(Atmosphere::Table(t.clone())),
+                None => {
+                    let mut problems = Problems::default();
+                    validate::check_atmosphere_available(&mut problems, &self.simulation.models, false);
+                    Err(MissionError::Invalid { source_name: self.source_name(), problems: problems.into_vec() })
+                }
+            },
+        }
+    }
+
+    /// Sets the models to fidelity degree `degree` (1–5).
+    pub fn set_fidelity(&mut self, degree: u8) -> Result<(), MissionError> {
+        let Some(models) = Models::fidelity(degree) else {
+            return Err(MissionError::Invalid {
+                source_name: self.source_name(),
+                problems: vec![Problem { field: "simulation.fidelity".into(), value: degree.to_string(), message: "must be an integer from 1 to 5 (MODEL.md §7)".into() }],
+            });
+        };
+        self.simulation.models = models;
+        self.simulation.fidelity = Some(degree);
+        Ok(())
+    }
+
+    /// The file name for messages, or the mission name.
+    fn source_name(&self) -> String {
+        match &self.source {
+            Some(p) => p.display().to_string(),
+            None => format!("mission {:?}", self.name),
+        }
+    }
+}
+
+/// "line L, column C: message" from a toml error (1-based, columns in characters).
+fn syntax_message(text: &str, e: &toml::de::Error) -> String {
+    let message = e.message().trim().to_string();
+    let Some(span) = e.span() else { return message };
+    let start = span.start.min(text.len());
+    let before = text.get(..start).unwrap_or(text);
+    let line = before.matches('\n').count() + 1;
+    let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+    format!("line {line}, column {column}: {message}")
+}
