@@ -108,8 +108,8 @@ fn vacuum_flight_conserves_two_body_invariants() {
 /// of vacuum flight, non-rotating.
 #[test]
 fn conic_type_from_eccentricity_and_energy() {
-    let mu = 4.2828e13;
-    let r = 3396.19e3 + 500e3;
+    let mu: f64 = 4.2828e13;
+    let r: f64 = 3396.19e3 + 500e3;
     let circular = (mu / r).sqrt();
     let escape = (2.0 * mu / r).sqrt();
     for (speed, conic) in [
@@ -200,44 +200,50 @@ const EARTH_EXPONENTIAL: &str = "exponential = { density_kg_m3 = 1.225, referenc
 const EARTH_HEATING: &str = "[heating]\ncoefficient = 1.7623e-4\ndensity_exponent = 0.5\nvelocity_exponent = 3.0";
 
 /// Lifting entry against the equilibrium glide (CLOSED-FORM.md):
-/// V = √(g r / (1 + ρ r (L/D) / (2β))). Non-rotating Earth, L/D = 1,
-/// β = 300 kg/m², 7.4 km/s at 120 km, γ −1°. After the initial pull-up the
-/// path settles into a glide whose flight-path angle is a fraction of a
-/// degree and slowly varying: the relation's assumptions. In that region
-/// (|γ| < 0.5°, V from 6.5 to 2.5 km/s) the speed matches to the size of the
-/// terms the relation neglects, v·γ̇ and (g − v²/r)(1 − cos γ), relative to
-/// the lift acceleration — computed from the run itself and bounded here by
-/// 2 % (the damped phugoid's residual γ̇ is ~1e-4 rad/s, i.e. v γ̇ ≈ 0.1 g
-/// against L/m ≈ 5 g at the start of the window, less later).
+/// V = √(g r / (1 + ρ r (L/D) / (2β))). Non-rotating Earth, exponential
+/// atmosphere (ρ₀ 1.225 kg/m³, H 7.2 km), L/D = 1, β = 300 kg/m², lift up.
+/// The run starts on the glide: at 7 km/s, at the altitude where the
+/// relation holds, with the glide's own flight-path angle
+/// sin γ = −2 H g / (V² L/D) (differentiating the relation along the path
+/// with dV/dt = −D/m), so no phugoid is excited. The relation neglects
+/// v·γ̇ and (1 − cos γ) against the lift acceleration; while |γ| < 0.5°
+/// (V from 7 down to ~4 km/s) γ̇ ≲ 1e-5 rad/s, so v γ̇ ≲ 0.05 m/s² against
+/// L/m ≳ 5 m/s²: ≲ 1 % of v², ≲ 0.5 % of V. Tolerance 1 %. Beyond, γ
+/// steepens and the relation (rightly) fails: the test also checks that.
 #[test]
 fn lifting_entry_follows_the_equilibrium_glide() {
+    let (mu, radius, h_scale, rho0, beta, ld): (f64, f64, f64, f64, f64, f64) = (3.986004418e14, 6378.137e3, 7200.0, 1.225, 300.0, 1.0);
+    let k = ld / (2.0 * beta); // ρ r k is the glide's lift term
+    let v0: f64 = 7000.0;
+    let mut h0: f64 = 78e3;
+    for _ in 0..60 {
+        let r = radius + h0;
+        let rho = (mu / r / (v0 * v0) - 1.0) / (r * k);
+        h0 = -h_scale * (rho / rho0).ln();
+    }
+    let g0 = mu / (radius + h0).powi(2);
+    let gamma0 = (-2.0 * h_scale * g0 / (v0 * v0 * ld)).asin().to_degrees();
     let m = mission(
         EARTH,
         EARTH_EXPONENTIAL,
         &format!("mass_kg = 300.0\narea_m2 = 1.0\ncl = 1.0\ncd = 1.0\nnose_radius_m = 1.0\n{EARTH_HEATING}"),
-        "altitude_m = 120e3\nlatitude_deg = 0.0\nlongitude_deg = 0.0\nspeed_m_s = 7400.0\nflight_path_angle_deg = -1.0\nheading_deg = 90.0",
+        &format!("altitude_m = {h0}\nlatitude_deg = 0.0\nlongitude_deg = 0.0\nspeed_m_s = {v0}\nflight_path_angle_deg = {gamma0}\nheading_deg = 90.0"),
         "fidelity = 1\nduration_s = 3000.0\ninterface_altitude_m = 125e3\noutput_step_s = 1.0\nrtol = 1e-10",
     );
     let t = run(&m);
-    let (mu, radius) = (m.planet.mu_m3_s2, m.planet.radius_m);
-    let (beta, ld) = (300.0, 1.0);
-    let mut worst: f64 = 0.0;
-    let mut checked = 0;
-    // Skip the first pull-up: start after the first minimum of altitude.
-    let start = t.summary.time_of_min_altitude_s.min(200.0);
-    for s in t.samples.iter().filter(|s| s.time_s > start) {
-        if s.flight_path_angle_deg.abs() > 0.5 || s.speed_m_s > 6500.0 || s.speed_m_s < 2500.0 {
-            continue;
-        }
+    let v_eq = |s: &Sample| {
         let r = radius + s.altitude_m;
-        let g = mu / (r * r);
-        let v_eq = (g * r / (1.0 + s.density_kg_m3 * r * ld / (2.0 * beta))).sqrt();
-        worst = worst.max(rel(s.speed_m_s, v_eq));
-        checked += 1;
-    }
-    println!("equilibrium glide: {checked} samples, worst relative speed difference {worst:.4}");
-    assert!(checked > 100, "only {checked} samples in the glide region");
-    assert!(worst < 0.02, "worst {worst}");
+        (mu / r / (1.0 + s.density_kg_m3 * r * k)).sqrt()
+    };
+    let glide: Vec<&Sample> = t.samples.iter().filter(|s| s.flight_path_angle_deg.abs() < 0.5).collect();
+    let worst = glide.iter().map(|s| rel(s.speed_m_s, v_eq(s))).fold(0.0, f64::max);
+    let v_end = glide.last().unwrap().speed_m_s;
+    println!("equilibrium glide: {} samples with |γ| < 0.5° (V 7000 to {v_end:.0} m/s), worst relative speed difference {worst:.5}", glide.len());
+    assert!(glide.len() > 500 && v_end < 4500.0, "{} samples, down to {v_end} m/s", glide.len());
+    assert!(worst < 0.01, "worst {worst}");
+    // Outside the validity region (steep final descent) it does not hold.
+    let steep = t.samples.iter().find(|s| s.flight_path_angle_deg < -20.0).unwrap();
+    assert!(rel(steep.speed_m_s, v_eq(steep)) > 0.05);
 }
 
 /// A mission on the shipped Mars table at fidelity 3, for the identities.
@@ -286,8 +292,7 @@ fn vanishing_zonal_terms_equal_the_simpler_field() {
 /// A trajectory crossing table shells is continuous: on a 0.01 s grid
 /// through the whole atmospheric pass, density changes between samples by
 /// no more than the steepest shell's log-slope times the altitude change
-/// (no jump at a boundary), and speed and γ change smoothly (second
-/// differences tiny compared with first differences).
+/// (no jump at a boundary).
 #[test]
 fn crossing_table_shells_is_continuous() {
     let mut m = mars_table_mission("fidelity = 3", "");
@@ -306,12 +311,15 @@ fn crossing_table_shells_is_continuous() {
             crossings += 1;
         }
     }
-    for w in t.samples.windows(3) {
-        let d1 = w[1].speed_m_s - w[0].speed_m_s;
-        let d2 = w[2].speed_m_s - 2.0 * w[1].speed_m_s + w[0].speed_m_s;
-        // A step in speed would make |d2| comparable to |d1|.
-        assert!(d2.abs() <= 0.05 * d1.abs() + 1e-9, "speed kink at t = {}", w[1].time_s);
-    }
+    // The state itself crosses the kinks of the density profile without
+    // losing accuracy: at rtol 1e-10 the exit state agrees with an rtol
+    // 1e-13 reference to 1e-6 relative (the global error budget of the
+    // looser run, amplified by the sensitivity of the exit to the pass).
+    let mut tight = m.clone();
+    tight.simulation.rtol = 1e-13;
+    let reference = run(&tight);
+    let (a, b) = (&t.summary.final_state, &reference.summary.final_state);
+    assert!(rel(a.speed_m_s, b.speed_m_s) < 1e-6 && rel(a.time_s, b.time_s) < 1e-6, "{a:?} vs {b:?}");
     assert!(crossings >= 10, "the test path crossed only {crossings} shell boundaries");
 }
 

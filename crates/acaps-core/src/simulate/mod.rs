@@ -186,8 +186,9 @@ struct Flight<'a> {
     system: System<'a>,
     integ: Dopri5<N>,
     samples_on: bool,
-    output_step: f64,
-    next_output: f64,
+    /// Output step, s, and the index of the next output time k·step.
+    output_step_s: f64,
+    next_output: u64,
     t_end: f64,
     /// Stop times: schedule breakpoints or guidance ticks (canonical), ascending.
     stops: Vec<f64>,
@@ -255,8 +256,8 @@ impl<'a> Flight<'a> {
         let mut flight = Self {
             integ,
             samples_on: options.samples,
-            output_step: sim.output_step_s / tau,
-            next_output: 0.0,
+            output_step_s: sim.output_step_s,
+            next_output: 0,
             t_end,
             stops,
             next_stop: 0,
@@ -275,7 +276,7 @@ impl<'a> Flight<'a> {
         };
         if flight.samples_on {
             flight.samples.push(s0);
-            flight.next_output = flight.output_step;
+            flight.next_output = 1;
         }
         check_singular(dynamics, 0.0, &x0)?;
         Ok(flight)
@@ -369,12 +370,18 @@ impl<'a> Flight<'a> {
 
         // Samples on the output grid, then the final one.
         if self.samples_on {
-            while self.next_output <= t_cut * (1.0 + 1e-14) && self.next_output <= self.t_end {
-                let t = self.next_output.min(t_cut);
+            let tau = self.system.time_s;
+            loop {
+                // Output times are k·step in seconds exactly.
+                let time_s = self.next_output as f64 * self.output_step_s;
+                let t = time_s / tau;
+                if t > t_cut {
+                    break;
+                }
                 let x = seg.eval(t);
                 let c = self.system.command(t, &x);
-                self.samples.push(output::sample(dynamics, t, &x, &c));
-                self.next_output += self.output_step;
+                self.samples.push(Sample { time_s, ..output::sample(dynamics, t, &x, &c) });
+                self.next_output += 1;
             }
         }
 

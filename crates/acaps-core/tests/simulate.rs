@@ -1,0 +1,197 @@
+//! Behaviour of one simulation: terminal events, exact extremes, heat-load
+//! quadrature, guidance rates, errors. References are independent
+//! computations on the run's own samples (quadrature, fine sampling) or
+//! closed-form facts (γ = 0 at the minimum altitude).
+
+use std::path::Path;
+
+use acaps_core::guidance::{Command, Guidance, GuidanceInput, GuidanceRate};
+use acaps_core::mission::{GuidanceSpec, Mission};
+use acaps_core::simulate::{simulate, simulate_with_guidance, SimulateOptions, SimulationError, Termination};
+
+fn mars2007() -> Mission {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/mars2007.toml");
+    Mission::from_file(path).unwrap()
+}
+
+/// Heat load (integrated as a state) equals Simpson's rule on the sampled
+/// heat rate. 0.01 s samples: Simpson's error h⁴ f⁗/180 · T is ~1e-9 of the
+/// load for this smooth pulse, far below the 1e-6 tolerance, which is itself
+/// 1e4 × the integration tolerance: any bookkeeping error (units, scale)
+/// would be O(1).
+#[test]
+fn heat_load_is_the_integral_of_heat_rate() {
+    let mut m = mars2007();
+    m.simulation.output_step_s = 0.01;
+    m.simulation.duration_s = 200.0; // inside the atmosphere: ends on the time limit
+    let t = simulate(&m).unwrap();
+    assert_eq!(t.summary.termination, Termination::TimeLimit);
+    let q: Vec<f64> = t.samples.iter().map(|s| s.heat_rate_w_cm2).collect();
+    let n = q.len() - 1; // 20 000 intervals
+    assert_eq!(n % 2, 0);
+    let h = 0.01;
+    let simpson = h / 3.0 * (q[0] + q[n] + (1..n).map(|i| if i % 2 == 1 { 4.0 * q[i] } else { 2.0 * q[i] }).sum::<f64>());
+    let load = t.summary.heat_load_j_cm2;
+    assert!((load - simpson).abs() < 1e-6 * load, "state {load} vs Simpson {simpson}");
+    assert_eq!(t.samples.last().unwrap().heat_load_j_cm2, load);
+}
+
+/// The exact extremes bound a fine (1 ms) sampling around them and exceed
+/// it by no more than the curvature of a flat peak allows over 0.5 ms
+/// (relative 1e-8); the minimum altitude has γ = 0 (to the dense output's
+/// accuracy, 1e-7 deg).
+#[test]
+fn extremes_are_located_exactly() {
+    let coarse = simulate(&mars2007()).unwrap().summary;
+    let mut m = mars2007();
+    m.simulation.output_step_s = 0.001;
+    let t = simulate(&m).unwrap();
+    let s = &t.summary;
+    // Same run, same extremes whatever the output step.
+    assert_eq!(s.max_g_load, coarse.max_g_load);
+    let max = |f: fn(&acaps_core::simulate::Sample) -> f64| t.samples.iter().map(f).fold(f64::NEG_INFINITY, f64::max);
+    let (g, q) = (max(|x| x.g_load), max(|x| x.heat_rate_w_cm2));
+    let h_min = t.samples.iter().map(|x| x.altitude_m).fold(f64::INFINITY, f64::min);
+    assert!(s.max_g_load >= g && s.max_g_load - g <= 1e-8 * g, "{} vs {g}", s.max_g_load);
+    assert!(s.max_heat_rate_w_cm2 >= q && s.max_heat_rate_w_cm2 - q <= 1e-8 * q);
+    assert!(s.min_altitude_m <= h_min && h_min - s.min_altitude_m < 1e-3);
+    let at_min = t.samples.iter().min_by(|a, b| a.altitude_m.total_cmp(&b.altitude_m)).unwrap();
+    assert!((at_min.time_s - s.time_of_min_altitude_s).abs() <= 0.0015);
+    assert!(at_min.flight_path_angle_deg.abs() < 1e-3);
+}
+
+/// A law called at a fixed rate sees every tick exactly, with derived
+/// quantities, and a periodic law that commands what the constant law
+/// commands flies the same trajectory to the integration accuracy (its
+/// steps are cut at the ticks, so not bit for bit): both lie within 1e-7
+/// relative of an rtol = 1e-13 reference, the global error of an
+/// rtol = 1e-10 run of this pass (measured: ~3e-8 on the exit speed).
+#[test]
+fn periodic_guidance_is_called_on_every_tick() {
+    struct Recorder {
+        calls: Vec<f64>,
+        had_derived: bool,
+    }
+    impl Guidance for Recorder {
+        fn rate(&self) -> GuidanceRate {
+            GuidanceRate::Periodic { period_s: 2.0 }
+        }
+        fn command(&mut self, input: &GuidanceInput<'_>) -> Command {
+            self.calls.push(input.time_s);
+            self.had_derived &= input.derived.is_some_and(|d| d.density_kg_m3 > 0.0 && d.inertial_speed_m_s > 0.0);
+            Command::default()
+        }
+    }
+    let m = mars2007();
+    let mut law = Recorder { calls: vec![], had_derived: true };
+    let guided = simulate_with_guidance(&m, &mut law, &SimulateOptions::default()).unwrap();
+    let reference = simulate(&m).unwrap();
+    let end = guided.summary.final_state.time_s;
+    assert_eq!(law.calls.len(), (end / 2.0).floor() as usize + 1);
+    for (k, &t) in law.calls.iter().enumerate() {
+        assert!((t - 2.0 * k as f64).abs() < 1e-9 * end, "call {k} at {t}");
+    }
+    assert!(law.had_derived);
+    let mut tight = m.clone();
+    tight.simulation.rtol = 1e-13;
+    let exact = simulate(&tight).unwrap().summary;
+    for s in [&guided.summary, &reference.summary] {
+        let err_v = (s.final_state.speed_m_s - exact.final_state.speed_m_s).abs() / exact.final_state.speed_m_s;
+        let err_h = (s.min_altitude_m - exact.min_altitude_m).abs() / exact.min_altitude_m;
+        println!("exit speed error {err_v:.2e}, minimum altitude error {err_h:.2e}");
+        assert!(err_v < 1e-7 && err_h < 1e-7);
+    }
+}
+
+/// A bank reversal by a periodic law at t = 100 s: lift down afterwards
+/// keeps the vehicle lower than lift up does.
+#[test]
+fn periodic_bank_reversal_changes_the_path() {
+    struct Reverse;
+    impl Guidance for Reverse {
+        fn rate(&self) -> GuidanceRate {
+            GuidanceRate::Periodic { period_s: 1.0 }
+        }
+        fn command(&mut self, input: &GuidanceInput<'_>) -> Command {
+            let bank_rad = if input.time_s >= 100.0 { std::f64::consts::PI } else { 0.0 };
+            Command { bank_rad, ..Command::default() }
+        }
+    }
+    let m = mars2007();
+    let up = simulate(&m).unwrap();
+    let reversed = simulate_with_guidance(&m, &mut Reverse, &SimulateOptions::default()).unwrap();
+    let at = |t: &acaps_core::simulate::Trajectory, time: f64| t.samples.iter().find(|s| s.time_s == time).unwrap().clone();
+    assert_eq!(at(&reversed, 99.0).bank_deg, 0.0);
+    assert_eq!(at(&reversed, 101.0).bank_deg, 180.0);
+    assert!(at(&reversed, 150.0).altitude_m < at(&up, 150.0).altitude_m);
+}
+
+#[test]
+fn surface_impact_ends_the_run_at_zero_altitude() {
+    let mut m = mars2007();
+    m.entry.flight_path_angle_deg = -30.0;
+    m.guidance = GuidanceSpec::Constant(Command { bank_rad: std::f64::consts::PI, ..Command::default() });
+    let t = simulate(&m).unwrap();
+    assert_eq!(t.summary.termination, Termination::SurfaceImpact);
+    // Event located to 1e-12 canonical time (~1 ns): altitude to ~1e-5 m.
+    assert!(t.summary.final_state.altitude_m.abs() < 1e-3, "{}", t.summary.final_state.altitude_m);
+    assert_eq!(t.summary.min_altitude_m, t.summary.final_state.altitude_m);
+}
+
+#[test]
+fn time_limit_ends_the_run_at_the_duration() {
+    let mut m = mars2007();
+    m.simulation.duration_s = 50.0;
+    let t = simulate(&m).unwrap();
+    assert_eq!(t.summary.termination, Termination::TimeLimit);
+    assert!((t.summary.final_state.time_s - 50.0).abs() < 1e-9);
+    assert_eq!(t.samples.len(), 51);
+}
+
+/// Flying over the pole is a clear error (MODEL.md §8), not NaN.
+#[test]
+fn flying_over_the_pole_is_a_clear_error() {
+    let mut m = mars2007();
+    m.entry.latitude_deg = 89.99;
+    m.entry.heading_deg = 0.0; // due north
+    m.entry.altitude_m = 300e3;
+    m.entry.flight_path_angle_deg = 0.0;
+    m.simulation.interface_altitude_m = 100e3;
+    m.simulation.duration_s = 600.0;
+    let err = simulate(&m).unwrap_err();
+    let text = err.to_string();
+    assert!(matches!(err, SimulationError::Singular { .. } | SimulationError::Integrator { .. }), "{text}");
+    assert!(text.contains("pole") || text.contains("latitude"), "{text}");
+}
+
+/// Below a table that does not start at the surface the run stops with an
+/// error naming the table's lowest altitude.
+#[test]
+fn descending_below_a_table_is_an_error() {
+    let dir = std::env::temp_dir().join(format!("acaps-table-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("high.csv"), "altitude_km,density_kg_m3\n40,2.357e-4\n80,2.022e-6\n130,1e-9\n").unwrap();
+    let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/mars2007.toml")).unwrap();
+    let text = text.replace("table = \"mars-gram-mean\"", "table = \"high.csv\"");
+    let mut m = Mission::from_toml_str(&text, "high", &dir).unwrap();
+    m.entry.flight_path_angle_deg = -20.0;
+    m.guidance = GuidanceSpec::Constant(Command { bank_rad: std::f64::consts::PI, ..Command::default() });
+    let err = simulate(&m).unwrap_err();
+    assert!(matches!(err, SimulationError::BelowAtmosphere { lower_limit_m, .. } if lower_limit_m == 40e3), "{err}");
+    assert!(err.to_string().contains("40000 m"), "{err}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// The CSV carries the documented header and one row per sample.
+#[test]
+fn csv_has_a_header_of_unit_carrying_names_and_one_row_per_sample() {
+    let t = simulate(&mars2007()).unwrap();
+    let mut out = Vec::new();
+    t.write_csv(&mut out).unwrap();
+    let text = String::from_utf8(out).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap();
+    assert_eq!(header, acaps_core::simulate::column_names(true).join(","));
+    assert!(header.starts_with("time_s,altitude_m,latitude_deg,longitude_deg,speed_m_s,flight_path_angle_deg,heading_deg,mass_kg"));
+    assert_eq!(lines.count(), t.samples.len());
+}
