@@ -203,6 +203,8 @@ struct Flight<'a> {
     g_load: PeakTracker<N>,
     termination: Option<Termination>,
     final_tx: Option<(f64, [f64; N])>,
+    /// The time limit, s (reported exactly, not through t̄·τ).
+    duration_s: f64,
     x0: [f64; N],
 }
 
@@ -271,6 +273,7 @@ impl<'a> Flight<'a> {
             g_load: PeakTracker::new(0.0, s0.g_load),
             termination: None,
             final_tx: None,
+            duration_s: sim.duration_s,
             x0,
             system,
         };
@@ -412,13 +415,18 @@ impl<'a> Flight<'a> {
         Ok(())
     }
 
+    /// Time in seconds of canonical time t (the end exactly at the limit).
+    fn seconds(&self, t: f64) -> f64 {
+        if t >= self.t_end { self.duration_s } else { t * self.system.time_s }
+    }
+
     /// Records the final sample at (t, x) if it is not already the last one.
     fn finish_at(&mut self, t: f64, x: [f64; N]) {
         if self.samples_on {
-            let t_s = t * self.system.time_s;
+            let t_s = self.seconds(t);
             if self.samples.last().is_none_or(|s| (s.time_s - t_s).abs() > 1e-9 * t_s.max(1.0)) {
                 let c = self.system.command(t, &x);
-                self.samples.push(output::sample(self.system.dynamics, t, &x, &c));
+                self.samples.push(Sample { time_s: t_s, ..output::sample(self.system.dynamics, t, &x, &c) });
             }
         }
         self.final_tx = Some((t, x));
@@ -442,7 +450,7 @@ impl<'a> Flight<'a> {
             heat_load_j_cm2: x[crate::dynamics::HEAT] * s.heat_load_j_m2 * 1e-4,
             delta_v_m_s: (self.x0[V] - x[V]) * s.speed_m_s,
             final_state: FinalState {
-                time_s: t * s.time_s,
+                time_s: self.seconds(t),
                 altitude_m: fs.altitude_m,
                 latitude_deg: fs.latitude_rad.to_degrees(),
                 longitude_deg: output::wrap_deg(fs.longitude_rad.to_degrees()),
