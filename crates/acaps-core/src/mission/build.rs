@@ -13,7 +13,9 @@ use crate::guidance::{Command, ScheduleNode, ScheduledGuidance};
 use crate::planet::{self, GravityModel, Planet, PRESET_NAMES};
 use crate::vehicle::{Aerodynamics, Heating, Vehicle};
 
-use super::file::{AtmosphereFile, EntryFile, GuidanceFile, MissionFile, PlanetFile, SimulationFile, VehicleFile};
+use super::file::{
+    AtmosphereFile, EntryFile, GuidanceFile, MissionFile, PlanetFile, SimulationFile, VehicleFile,
+};
 use super::suggest;
 use super::validate::{fmt_num, normalise_deg, Problems};
 use super::{EntryState, GuidanceSpec, Mission, SimulationSettings};
@@ -38,31 +40,61 @@ fn need(p: &mut Problems, value: Option<f64>, field: &str, what: &str) -> f64 {
 
 pub(crate) fn build(file: MissionFile, base_dir: &Path, p: &mut Problems) -> Mission {
     let name = file.name.unwrap_or_else(|| {
-        p.required("name", "a name for the mission, e.g. name = \"Mars 2007 aerocapture\"");
+        p.required(
+            "name",
+            "a name for the mission, e.g. name = \"Mars 2007 aerocapture\"",
+        );
         String::new()
     });
     let (mut planet, has_preset) = build_planet(p, file.planet);
     let heating = build_heating(p, file.heating, has_preset.then_some(planet.heating));
     let atmosphere = file.atmosphere.unwrap_or_default();
-    let exponential = build_exponential(p, &atmosphere, has_preset.then_some(planet.exponential_atmosphere));
-    let table_name = atmosphere.table.or_else(|| has_preset.then(|| planet.default_table.to_string()));
+    let exponential = build_exponential(
+        p,
+        &atmosphere,
+        has_preset.then_some(planet.exponential_atmosphere),
+    );
+    let table_name = atmosphere
+        .table
+        .or_else(|| has_preset.then(|| planet.default_table.to_string()));
     let table = table_name.and_then(|t| load_table(p, &t, base_dir));
     let vehicle = build_vehicle(p, file.vehicle);
     let entry = build_entry(p, file.entry);
     let guidance = build_guidance(p, file.guidance);
-    let simulation = build_simulation(p, file.simulation, has_preset.then_some(planet.interface_altitude_m));
+    let simulation = build_simulation(
+        p,
+        file.simulation,
+        has_preset.then_some(planet.interface_altitude_m),
+    );
     planet.heating = heating;
     planet.exponential_atmosphere = exponential;
     if simulation.interface_altitude_m.is_finite() {
         planet.interface_altitude_m = simulation.interface_altitude_m;
     }
-    Mission { name, planet, exponential, table, vehicle, heating, entry, guidance, simulation, source: None }
+    Mission {
+        name,
+        planet,
+        exponential,
+        table,
+        vehicle,
+        heating,
+        entry,
+        guidance,
+        simulation,
+        source: None,
+    }
 }
 
 fn build_planet(p: &mut Problems, file: Option<PlanetFile>) -> (Planet, bool) {
     let Some(f) = file else {
-        p.required("planet", "a [planet] table with `preset` (one of: mars) or radius_m and mu_m3_s2");
-        return (custom_planet(f64::NAN, f64::NAN), false);
+        p.required(
+            "planet",
+            &format!(
+                "a [planet] table with `preset` (one of: {}) or radius_m and mu_m3_s2",
+                suggest::list(PRESET_NAMES)
+            ),
+        );
+        return (stand_in_planet(), true);
     };
     let preset = f.preset.as_deref().map(|name| {
         planet::preset(&name.to_ascii_lowercase()).unwrap_or_else(|| {
@@ -70,18 +102,33 @@ fn build_planet(p: &mut Problems, file: Option<PlanetFile>) -> (Planet, bool) {
                 Some(c) => format!("did you mean `{c}`? "),
                 None => String::new(),
             };
-            p.push("planet.preset", format!("{name:?}"), format!("unknown planet preset; {hint}known presets: {}", suggest::list(PRESET_NAMES)));
-            // A stand-in so that the rest of the file is still checked
-            // without a cascade of "required without a preset" problems.
-            PRESET_NAMES.first().and_then(|n| planet::preset(n)).unwrap_or_else(|| custom_planet(1.0, 1.0))
+            p.push(
+                "planet.preset",
+                format!("{name:?}"),
+                format!(
+                    "unknown planet preset; {hint}known presets: {}",
+                    suggest::list(PRESET_NAMES)
+                ),
+            );
+            stand_in_planet()
         })
     });
     let has_preset = preset.is_some();
     let mut planet = match preset {
         Some(pl) => pl,
         None => {
-            let radius = need(p, f.radius_m, "planet.radius_m", "planet radius, m, > 0 (or a `preset`)");
-            let mu = need(p, f.mu_m3_s2, "planet.mu_m3_s2", "gravitational parameter, m³/s², > 0 (or a `preset`)");
+            let radius = need(
+                p,
+                f.radius_m,
+                "planet.radius_m",
+                "planet radius, m, > 0 (or a `preset`)",
+            );
+            let mu = need(
+                p,
+                f.mu_m3_s2,
+                "planet.mu_m3_s2",
+                "gravitational parameter, m³/s², > 0 (or a `preset`)",
+            );
             custom_planet(radius, mu)
         }
     };
@@ -103,6 +150,16 @@ fn build_planet(p: &mut Problems, file: Option<PlanetFile>) -> (Planet, bool) {
     (planet, has_preset)
 }
 
+/// A planet standing in for one that is missing or unknown (already
+/// reported), so that the rest of the file is still checked without a
+/// cascade of "required without a preset" problems.
+fn stand_in_planet() -> Planet {
+    PRESET_NAMES
+        .first()
+        .and_then(|n| planet::preset(n))
+        .unwrap_or_else(|| custom_planet(1.0, 1.0))
+}
+
 fn custom_planet(radius_m: f64, mu_m3_s2: f64) -> Planet {
     Planet {
         name: "custom".into(),
@@ -111,14 +168,26 @@ fn custom_planet(radius_m: f64, mu_m3_s2: f64) -> Planet {
         rotation_rad_s: 0.0,
         j2: 0.0,
         j3: 0.0,
-        heating: Heating { coefficient: f64::NAN, density_exponent: f64::NAN, velocity_exponent: f64::NAN },
-        exponential_atmosphere: Exponential { density_kg_m3: f64::NAN, reference_altitude_m: 0.0, scale_height_m: f64::NAN },
+        heating: Heating {
+            coefficient: f64::NAN,
+            density_exponent: f64::NAN,
+            velocity_exponent: f64::NAN,
+        },
+        exponential_atmosphere: Exponential {
+            density_kg_m3: f64::NAN,
+            reference_altitude_m: 0.0,
+            scale_height_m: f64::NAN,
+        },
         default_table: "",
         interface_altitude_m: f64::NAN,
     }
 }
 
-fn build_heating(p: &mut Problems, file: Option<super::file::HeatingFile>, preset: Option<Heating>) -> Heating {
+fn build_heating(
+    p: &mut Problems,
+    file: Option<super::file::HeatingFile>,
+    preset: Option<Heating>,
+) -> Heating {
     let f = file.unwrap_or_default();
     match preset {
         Some(h) => Heating {
@@ -129,15 +198,34 @@ fn build_heating(p: &mut Problems, file: Option<super::file::HeatingFile>, prese
         None => {
             let why = "without a planet preset";
             Heating {
-                coefficient: need(p, f.coefficient, "heating.coefficient", &format!("heating coefficient C (SI, q̇ in W/m²), > 0, {why}")),
-                density_exponent: need(p, f.density_exponent, "heating.density_exponent", &format!("density exponent N, {why}")),
-                velocity_exponent: need(p, f.velocity_exponent, "heating.velocity_exponent", &format!("velocity exponent M, {why}")),
+                coefficient: need(
+                    p,
+                    f.coefficient,
+                    "heating.coefficient",
+                    &format!("heating coefficient C (SI, q̇ in W/m²), > 0, {why}"),
+                ),
+                density_exponent: need(
+                    p,
+                    f.density_exponent,
+                    "heating.density_exponent",
+                    &format!("density exponent N, {why}"),
+                ),
+                velocity_exponent: need(
+                    p,
+                    f.velocity_exponent,
+                    "heating.velocity_exponent",
+                    &format!("velocity exponent M, {why}"),
+                ),
             }
         }
     }
 }
 
-fn build_exponential(p: &mut Problems, a: &AtmosphereFile, preset: Option<Exponential>) -> Exponential {
+fn build_exponential(
+    p: &mut Problems,
+    a: &AtmosphereFile,
+    preset: Option<Exponential>,
+) -> Exponential {
     let f = a.exponential.as_ref();
     let get = |pick: fn(&super::file::ExponentialFile) -> Option<f64>| f.and_then(pick);
     match preset {
@@ -147,9 +235,19 @@ fn build_exponential(p: &mut Problems, a: &AtmosphereFile, preset: Option<Expone
             scale_height_m: get(|e| e.scale_height_m).unwrap_or(e.scale_height_m),
         },
         None => Exponential {
-            density_kg_m3: need(p, get(|e| e.density_kg_m3), "atmosphere.exponential.density_kg_m3", "reference density ρ₀, kg/m³, ≥ 0, without a planet preset"),
+            density_kg_m3: need(
+                p,
+                get(|e| e.density_kg_m3),
+                "atmosphere.exponential.density_kg_m3",
+                "reference density ρ₀, kg/m³, ≥ 0, without a planet preset",
+            ),
             reference_altitude_m: get(|e| e.reference_altitude_m).unwrap_or(0.0),
-            scale_height_m: need(p, get(|e| e.scale_height_m), "atmosphere.exponential.scale_height_m", "scale height H, m, > 0, without a planet preset"),
+            scale_height_m: need(
+                p,
+                get(|e| e.scale_height_m),
+                "atmosphere.exponential.scale_height_m",
+                "scale height H, m, > 0, without a planet preset",
+            ),
         },
     }
 }
@@ -160,7 +258,11 @@ fn load_table(p: &mut Problems, value: &str, base_dir: &Path) -> Option<Table> {
     if BUILTIN_TABLES.contains(&value) {
         let t = builtin_table(value);
         if t.is_none() {
-            p.push(field, format!("{value:?}"), "built-in table could not be loaded (a bug: please report it)");
+            p.push(
+                field,
+                format!("{value:?}"),
+                "built-in table could not be loaded (a bug: please report it)",
+            );
         }
         return t;
     }
@@ -173,14 +275,22 @@ fn load_table(p: &mut Problems, value: &str, base_dir: &Path) -> Option<Table> {
         p.push(
             field,
             format!("{value:?}"),
-            format!("not a built-in table ({hint}known: {}) and file not found: {}", suggest::list(BUILTIN_TABLES), path.display()),
+            format!(
+                "not a built-in table ({hint}known: {}) and file not found: {}",
+                suggest::list(BUILTIN_TABLES),
+                path.display()
+            ),
         );
         return None;
     }
     match Table::from_csv_file(&path) {
         Ok(t) => Some(t),
         Err(e) => {
-            p.push(field, format!("{value:?}"), format!("invalid atmosphere table: {e}"));
+            p.push(
+                field,
+                format!("{value:?}"),
+                format!("invalid atmosphere table: {e}"),
+            );
             None
         }
     }
@@ -192,40 +302,81 @@ fn build_vehicle(p: &mut Problems, file: Option<VehicleFile>) -> Vehicle {
     }
     let f = file.unwrap_or_default();
     let missing = p.has("vehicle");
-    let mut need_v = |v: Option<f64>, field: &str, what: &str| if missing { v.unwrap_or(f64::NAN) } else { need(p, v, field, what) };
+    let mut need_v = |v: Option<f64>, field: &str, what: &str| {
+        if missing {
+            v.unwrap_or(f64::NAN)
+        } else {
+            need(p, v, field, what)
+        }
+    };
     let mass_kg = need_v(f.mass_kg, "vehicle.mass_kg", "entry mass, kg, > 0");
-    let area_m2 = need_v(f.area_m2, "vehicle.area_m2", "aerodynamic reference area, m², > 0");
+    let area_m2 = need_v(
+        f.area_m2,
+        "vehicle.area_m2",
+        "aerodynamic reference area, m², > 0",
+    );
     let cl = need_v(f.cl, "vehicle.cl", "lift coefficient C_L (dimensionless)");
-    let nose_radius_m = need_v(f.nose_radius_m, "vehicle.nose_radius_m", "nose radius, m, > 0");
+    let nose_radius_m = need_v(
+        f.nose_radius_m,
+        "vehicle.nose_radius_m",
+        "nose radius, m, > 0",
+    );
     let aerodynamics = match (f.cd, f.cd0, f.drag_polar_k) {
         (Some(cd), None, None) => Aerodynamics::Constant { cl, cd },
         (Some(cd), cd0, k) => {
             let given = if cd0.is_some() { "cd0" } else { "drag_polar_k" };
             p.push("vehicle.cd", fmt_num(cd), format!("give either `cd` (constant drag) or `cd0` and `drag_polar_k` (drag polar), not both (`{given}` is also given)"));
-            Aerodynamics::DragPolar { cl, cd0: cd0.unwrap_or(f64::NAN), k: k.unwrap_or(f64::NAN) }
+            Aerodynamics::DragPolar {
+                cl,
+                cd0: cd0.unwrap_or(f64::NAN),
+                k: k.unwrap_or(f64::NAN),
+            }
         }
         (None, None, None) => {
             if !missing {
-                p.required("vehicle.cd", "drag coefficient: `cd`, or `cd0` and `drag_polar_k` (C_D = cd0 + K C_L²)");
+                p.required(
+                    "vehicle.cd",
+                    "drag coefficient: `cd`, or `cd0` and `drag_polar_k` (C_D = cd0 + K C_L²)",
+                );
             }
             Aerodynamics::Constant { cl, cd: f64::NAN }
         }
         (None, cd0, k) => {
-            let cd0 = need(p, cd0, "vehicle.cd0", "zero-lift drag coefficient, > 0, with drag_polar_k");
-            let k = need(p, k, "vehicle.drag_polar_k", "drag-polar factor K ≥ 0 (C_D = cd0 + K C_L²), with cd0");
+            let cd0 = need(
+                p,
+                cd0,
+                "vehicle.cd0",
+                "zero-lift drag coefficient, > 0, with drag_polar_k",
+            );
+            let k = need(
+                p,
+                k,
+                "vehicle.drag_polar_k",
+                "drag-polar factor K ≥ 0 (C_D = cd0 + K C_L²), with cd0",
+            );
             Aerodynamics::DragPolar { cl, cd0, k }
         }
     };
     // isp_s = 0 stands for "no engine"; an explicit value must be > 0.
     let isp_s = match f.isp_s {
-        Some(v) if !(v > 0.0) => {
-            p.push("vehicle.isp_s", fmt_num(v), "must be > 0 s (leave it out for a vehicle without an engine)");
+        Some(v) if v.is_nan() || v <= 0.0 => {
+            p.push(
+                "vehicle.isp_s",
+                fmt_num(v),
+                "must be > 0 s (leave it out for a vehicle without an engine)",
+            );
             v
         }
         Some(v) => v,
         None => 0.0,
     };
-    Vehicle { mass_kg, area_m2, aerodynamics, nose_radius_m, isp_s }
+    Vehicle {
+        mass_kg,
+        area_m2,
+        aerodynamics,
+        nose_radius_m,
+        isp_s,
+    }
 }
 
 fn build_entry(p: &mut Problems, file: Option<EntryFile>) -> EntryState {
@@ -234,15 +385,56 @@ fn build_entry(p: &mut Problems, file: Option<EntryFile>) -> EntryState {
     }
     let missing = p.has("entry");
     let f = file.unwrap_or_default();
-    let mut get = |v: Option<f64>, field: &str, what: &str| if missing { v.unwrap_or(f64::NAN) } else { need(p, v, field, what) };
-    let altitude_m = get(f.altitude_m, "entry.altitude_m", "entry altitude above the reference radius, m, > 0");
-    let latitude_deg = get(f.latitude_deg, "entry.latitude_deg", "entry latitude, deg, in (−90, 90)");
-    let longitude_deg = get(f.longitude_deg, "entry.longitude_deg", "entry longitude, deg, positive east");
-    let speed_m_s = get(f.speed_m_s, "entry.speed_m_s", "entry speed relative to the rotating planet, m/s, > 0");
-    let flight_path_angle_deg = get(f.flight_path_angle_deg, "entry.flight_path_angle_deg", "entry flight-path angle, deg, in (−90, 90)");
-    let heading = get(f.heading_deg, "entry.heading_deg", "entry azimuth, deg clockwise from north (90 = east)");
-    let heading_deg = if heading.is_finite() { normalise_deg(heading) } else { heading };
-    EntryState { altitude_m, latitude_deg, longitude_deg, speed_m_s, flight_path_angle_deg, heading_deg }
+    let mut get = |v: Option<f64>, field: &str, what: &str| {
+        if missing {
+            v.unwrap_or(f64::NAN)
+        } else {
+            need(p, v, field, what)
+        }
+    };
+    let altitude_m = get(
+        f.altitude_m,
+        "entry.altitude_m",
+        "entry altitude above the reference radius, m, > 0",
+    );
+    let latitude_deg = get(
+        f.latitude_deg,
+        "entry.latitude_deg",
+        "entry latitude, deg, in (−90, 90)",
+    );
+    let longitude_deg = get(
+        f.longitude_deg,
+        "entry.longitude_deg",
+        "entry longitude, deg, positive east",
+    );
+    let speed_m_s = get(
+        f.speed_m_s,
+        "entry.speed_m_s",
+        "entry speed relative to the rotating planet, m/s, > 0",
+    );
+    let flight_path_angle_deg = get(
+        f.flight_path_angle_deg,
+        "entry.flight_path_angle_deg",
+        "entry flight-path angle, deg, in (−90, 90)",
+    );
+    let heading = get(
+        f.heading_deg,
+        "entry.heading_deg",
+        "entry azimuth, deg clockwise from north (90 = east)",
+    );
+    let heading_deg = if heading.is_finite() {
+        normalise_deg(heading)
+    } else {
+        heading
+    };
+    EntryState {
+        altitude_m,
+        latitude_deg,
+        longitude_deg,
+        speed_m_s,
+        flight_path_angle_deg,
+        heading_deg,
+    }
 }
 
 fn command(bank_deg: Option<f64>, alpha_deg: Option<f64>, thrust_n: Option<f64>) -> Command {
@@ -256,12 +448,18 @@ fn command(bank_deg: Option<f64>, alpha_deg: Option<f64>, thrust_n: Option<f64>)
 fn build_guidance(p: &mut Problems, file: Option<GuidanceFile>) -> GuidanceSpec {
     let f = file.unwrap_or_default();
     let constant = command(f.bank_deg, f.alpha_deg, f.thrust_n);
-    let Some(schedule) = f.schedule else { return GuidanceSpec::Constant(constant) };
-    let given: Vec<&str> = [("bank_deg", f.bank_deg), ("alpha_deg", f.alpha_deg), ("thrust_n", f.thrust_n)]
-        .iter()
-        .filter(|(_, v)| v.is_some())
-        .map(|(k, _)| *k)
-        .collect();
+    let Some(schedule) = f.schedule else {
+        return GuidanceSpec::Constant(constant);
+    };
+    let given: Vec<&str> = [
+        ("bank_deg", f.bank_deg),
+        ("alpha_deg", f.alpha_deg),
+        ("thrust_n", f.thrust_n),
+    ]
+    .iter()
+    .filter(|(_, v)| v.is_some())
+    .map(|(k, _)| *k)
+    .collect();
     if !given.is_empty() {
         p.push(
             "guidance.schedule",
@@ -273,30 +471,54 @@ fn build_guidance(p: &mut Problems, file: Option<GuidanceFile>) -> GuidanceSpec 
         .into_iter()
         .enumerate()
         .map(|(i, n)| ScheduleNode {
-            time_s: need(p, n.time_s, &format!("guidance.schedule[{i}].time_s"), "node time since entry, s"),
+            time_s: need(
+                p,
+                n.time_s,
+                &format!("guidance.schedule[{i}].time_s"),
+                "node time since entry, s",
+            ),
             command: command(n.bank_deg, n.alpha_deg, n.thrust_n),
         })
         .collect();
     GuidanceSpec::Schedule(ScheduledGuidance::new(nodes))
 }
 
-fn build_simulation(p: &mut Problems, file: Option<SimulationFile>, preset_interface_m: Option<f64>) -> SimulationSettings {
+fn build_simulation(
+    p: &mut Problems,
+    file: Option<SimulationFile>,
+    preset_interface_m: Option<f64>,
+) -> SimulationSettings {
     let f = file.unwrap_or_default();
     let degree = match f.fidelity {
         None => DEFAULT_FIDELITY,
         Some(d) if (1..=5).contains(&d) => d as u8,
         Some(d) => {
-            p.push("simulation.fidelity", d.to_string(), "must be an integer from 1 to 5 (MODEL.md §7)");
+            p.push(
+                "simulation.fidelity",
+                d.to_string(),
+                "must be an integer from 1 to 5 (MODEL.md §7)",
+            );
             DEFAULT_FIDELITY
         }
     };
-    let mut models = Models::fidelity(degree).unwrap_or(Models { atmosphere: AtmosphereKind::Table, gravity: GravityModel::J3, rotating: true });
+    let mut models = Models::fidelity(degree).unwrap_or(Models {
+        atmosphere: AtmosphereKind::Table,
+        gravity: GravityModel::J3,
+        rotating: true,
+    });
     if let Some(g) = f.gravity {
         match g.as_str() {
             "inverse-square" => models.gravity = GravityModel::InverseSquare,
             "j2" => models.gravity = GravityModel::J2,
             "j3" => models.gravity = GravityModel::J3,
-            _ => p.push("simulation.gravity", format!("{g:?}"), format!("unknown gravity model; {}", suggest::hint(&g, GRAVITY_NAMES))),
+            _ => p.push(
+                "simulation.gravity",
+                format!("{g:?}"),
+                format!(
+                    "unknown gravity model; {}",
+                    suggest::hint(&g, GRAVITY_NAMES)
+                ),
+            ),
         }
     }
     if let Some(r) = f.rotating {
@@ -306,12 +528,24 @@ fn build_simulation(p: &mut Problems, file: Option<SimulationFile>, preset_inter
         match a.as_str() {
             "exponential" => models.atmosphere = AtmosphereKind::Exponential,
             "table" => models.atmosphere = AtmosphereKind::Table,
-            _ => p.push("simulation.atmosphere", format!("{a:?}"), format!("unknown atmosphere model; {}", suggest::hint(&a, ATMOSPHERE_NAMES))),
+            _ => p.push(
+                "simulation.atmosphere",
+                format!("{a:?}"),
+                format!(
+                    "unknown atmosphere model; {}",
+                    suggest::hint(&a, ATMOSPHERE_NAMES)
+                ),
+            ),
         }
     }
     let interface_altitude_m = match (f.interface_altitude_m, preset_interface_m) {
         (Some(v), _) | (None, Some(v)) => v,
-        (None, None) => need(p, None, "simulation.interface_altitude_m", "atmospheric interface altitude, m, > 0, without a planet preset"),
+        (None, None) => need(
+            p,
+            None,
+            "simulation.interface_altitude_m",
+            "atmospheric interface altitude, m, > 0, without a planet preset",
+        ),
     };
     SimulationSettings {
         models,

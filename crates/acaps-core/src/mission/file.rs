@@ -159,7 +159,11 @@ const PLANET: &[Key] = &[
     key("j2", Number),
     key("j3", Number),
 ];
-const EXPONENTIAL: &[Key] = &[key("density_kg_m3", Number), key("reference_altitude_m", Number), key("scale_height_m", Number)];
+const EXPONENTIAL: &[Key] = &[
+    key("density_kg_m3", Number),
+    key("reference_altitude_m", Number),
+    key("scale_height_m", Number),
+];
 const ATMOSPHERE: &[Key] = &[key("exponential", Table(EXPONENTIAL)), key("table", Text)];
 const VEHICLE: &[Key] = &[
     key("mass_kg", Number),
@@ -171,7 +175,11 @@ const VEHICLE: &[Key] = &[
     key("nose_radius_m", Number),
     key("isp_s", Number),
 ];
-const HEATING: &[Key] = &[key("coefficient", Number), key("density_exponent", Number), key("velocity_exponent", Number)];
+const HEATING: &[Key] = &[
+    key("coefficient", Number),
+    key("density_exponent", Number),
+    key("velocity_exponent", Number),
+];
 const ENTRY: &[Key] = &[
     key("altitude_m", Number),
     key("latitude_deg", Number),
@@ -180,8 +188,18 @@ const ENTRY: &[Key] = &[
     key("flight_path_angle_deg", Number),
     key("heading_deg", Number),
 ];
-const NODE: &[Key] = &[key("time_s", Number), key("bank_deg", Number), key("alpha_deg", Number), key("thrust_n", Number)];
-const GUIDANCE: &[Key] = &[key("bank_deg", Number), key("alpha_deg", Number), key("thrust_n", Number), key("schedule", TableArray(NODE))];
+const NODE: &[Key] = &[
+    key("time_s", Number),
+    key("bank_deg", Number),
+    key("alpha_deg", Number),
+    key("thrust_n", Number),
+];
+const GUIDANCE: &[Key] = &[
+    key("bank_deg", Number),
+    key("alpha_deg", Number),
+    key("thrust_n", Number),
+    key("schedule", TableArray(NODE)),
+];
 const SIMULATION: &[Key] = &[
     key("fidelity", Integer),
     key("gravity", Text),
@@ -229,7 +247,12 @@ fn join(prefix: &str, name: &str) -> String {
 /// and every value of the wrong type (so that serde then sees only keys it
 /// accepts and the other problems can still be found), converts integers
 /// given for numbers to floats, and recurses into sub-tables.
-pub(crate) fn check_keys(table: &mut toml::Table, schema: &[Key], prefix: &str, problems: &mut Problems) {
+pub(crate) fn check_keys(
+    table: &mut toml::Table,
+    schema: &[Key],
+    prefix: &str,
+    problems: &mut Problems,
+) {
     let names: Vec<&str> = schema.iter().map(|k| k.name).collect();
     let keys: Vec<String> = table.keys().cloned().collect();
     for name in keys {
@@ -241,18 +264,26 @@ pub(crate) fn check_keys(table: &mut toml::Table, schema: &[Key], prefix: &str, 
                 (false, _) => format!("unknown key in [{prefix}]"),
             };
             let value = table.get(&name).map(fmt_value).unwrap_or_default();
-            problems.push(&field, value, format!("{what}; {}", suggest::hint(&name, &names)));
+            problems.push(
+                &field,
+                value,
+                format!("{what}; {}", suggest::hint(&name, &names)),
+            );
             table.remove(&name);
             continue;
         };
-        let Some(value) = table.get_mut(&name) else { continue };
+        let Some(value) = table.get_mut(&name) else {
+            continue;
+        };
         let ok = match (spec.kind, &mut *value) {
             (Kind::Number, toml::Value::Float(_)) => true,
             (Kind::Number, toml::Value::Integer(i)) => {
                 *value = toml::Value::Float(*i as f64);
                 true
             }
-            (Kind::Integer, toml::Value::Integer(_)) | (Kind::Text, toml::Value::String(_)) | (Kind::Boolean, toml::Value::Boolean(_)) => true,
+            (Kind::Integer, toml::Value::Integer(_))
+            | (Kind::Text, toml::Value::String(_))
+            | (Kind::Boolean, toml::Value::Boolean(_)) => true,
             (Kind::Table(sub), toml::Value::Table(t)) => {
                 check_keys(t, sub, &field, problems);
                 true
@@ -264,7 +295,10 @@ pub(crate) fn check_keys(table: &mut toml::Table, schema: &[Key], prefix: &str, 
                     match item {
                         toml::Value::Table(t) => check_keys(t, sub, &item_field, problems),
                         other => {
-                            let msg = format!("expected a table such as {{ time_s = 0, bank_deg = 0 }}, found {}", found(other));
+                            let msg = format!(
+                                "expected a table such as {{ time_s = 0, bank_deg = 0 }}, found {}",
+                                found(other)
+                            );
                             problems.push(&item_field, fmt_value(other), msg);
                             all_tables = false;
                         }
@@ -312,20 +346,35 @@ mod tests {
         assert!(parsed.is_ok(), "{parsed:?}");
         let f = parsed.unwrap_or_default();
         assert_eq!(f.simulation.and_then(|s| s.fidelity), Some(1));
-        assert_eq!(f.guidance.and_then(|g| g.schedule).map(|s| s.len()), Some(1));
+        assert_eq!(
+            f.guidance.and_then(|g| g.schedule).map(|s| s.len()),
+            Some(1)
+        );
     }
 
     #[test]
     fn unknown_and_mistyped_keys_are_reported_and_removed() {
-        let mut t: toml::Table = toml::from_str("[vehicle]\nmass = 5\narea_m2 = \"big\"\ncl = 1\n[vehicel]\nx = 1\n").unwrap_or_default();
+        let mut t: toml::Table =
+            toml::from_str("[vehicle]\nmass = 5\narea_m2 = \"big\"\ncl = 1\n[vehicel]\nx = 1\n")
+                .unwrap_or_default();
         let mut p = Problems::default();
         check_keys(&mut t, ROOT, "", &mut p);
-        let fields: Vec<&str> = p.list().iter().map(|p| p.field.as_str()).collect();
-        assert_eq!(fields, ["vehicle.mass", "vehicle.area_m2", "vehicel"]);
-        assert!(p.list()[0].message.contains("did you mean `mass_kg`?"));
-        assert!(p.list()[1].message.contains("expected a number, found a string"));
-        assert!(p.list()[2].message.contains("unknown table; did you mean `vehicle`?"));
-        let v = t.get("vehicle").and_then(|v| v.as_table()).cloned().unwrap_or_default();
+        let message = |f: &str| {
+            p.list()
+                .iter()
+                .find(|q| q.field == f)
+                .map(|q| q.message.clone())
+                .unwrap_or_default()
+        };
+        assert_eq!(p.list().len(), 3);
+        assert!(message("vehicle.mass").contains("did you mean `mass_kg`?"));
+        assert!(message("vehicle.area_m2").contains("expected a number, found a string"));
+        assert!(message("vehicel").contains("unknown table; did you mean `vehicle`?"));
+        let v = t
+            .get("vehicle")
+            .and_then(|v| v.as_table())
+            .cloned()
+            .unwrap_or_default();
         assert_eq!(v.len(), 1);
         assert_eq!(v.get("cl"), Some(&toml::Value::Float(1.0)));
     }

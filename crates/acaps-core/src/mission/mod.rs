@@ -15,9 +15,11 @@ mod file;
 mod suggest;
 mod validate;
 
-pub use build::{DEFAULT_DURATION_S, DEFAULT_FIDELITY, DEFAULT_LMST_H, DEFAULT_OUTPUT_STEP_S, DEFAULT_RTOL};
-pub use validate::{equivalent_over_pole, RTOL_RANGE};
+pub use build::{
+    DEFAULT_DURATION_S, DEFAULT_FIDELITY, DEFAULT_LMST_H, DEFAULT_OUTPUT_STEP_S, DEFAULT_RTOL,
+};
 use validate::Problems;
+pub use validate::{equivalent_over_pole, RTOL_RANGE};
 
 use crate::atmosphere::{Atmosphere, Exponential, Table};
 use crate::dynamics::{AtmosphereKind, Models};
@@ -49,9 +51,15 @@ pub enum MissionError {
     #[error("cannot read mission file {path}: {message}")]
     Io { path: String, message: String },
     #[error("{source_name}: TOML syntax error: {message}")]
-    Syntax { source_name: String, message: String },
+    Syntax {
+        source_name: String,
+        message: String,
+    },
     #[error("{source_name}: {} problem(s):\n{}", problems.len(), problems.iter().map(|p| format!("  - {p}")).collect::<Vec<_>>().join("\n"))]
-    Invalid { source_name: String, problems: Vec<Problem> },
+    Invalid {
+        source_name: String,
+        problems: Vec<Problem>,
+    },
 }
 
 /// The entry state, SI and degrees, as the mission file gives it.
@@ -121,7 +129,10 @@ impl Mission {
     /// ```
     pub fn from_file(path: impl AsRef<Path>) -> Result<Self, MissionError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|e| MissionError::Io { path: path.display().to_string(), message: e.to_string() })?;
+        let text = std::fs::read_to_string(path).map_err(|e| MissionError::Io {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })?;
         let base_dir = match path.parent() {
             Some(d) if !d.as_os_str().is_empty() => d,
             _ => Path::new("."),
@@ -144,8 +155,15 @@ impl Mission {
     /// let MissionError::Invalid { problems, .. } = err else { panic!() };
     /// assert!(problems.iter().any(|p| p.field == "vehicle.mas_kg" && p.message.contains("did you mean `mass_kg`?")));
     /// ```
-    pub fn from_toml_str(text: &str, source_name: &str, base_dir: &Path) -> Result<Self, MissionError> {
-        let mut table: toml::Table = toml::from_str(text).map_err(|e| MissionError::Syntax { source_name: source_name.to_string(), message: syntax_message(text, &e) })?;
+    pub fn from_toml_str(
+        text: &str,
+        source_name: &str,
+        base_dir: &Path,
+    ) -> Result<Self, MissionError> {
+        let mut table: toml::Table = toml::from_str(text).map_err(|e| MissionError::Syntax {
+            source_name: source_name.to_string(),
+            message: syntax_message(text, &e),
+        })?;
         let mut problems = Problems::default();
         file::check_keys(&mut table, file::ROOT, "", &mut problems);
         // After check_keys only known keys of the right type remain, so this
@@ -162,7 +180,10 @@ impl Mission {
         if problems.is_empty() {
             Ok(mission)
         } else {
-            Err(MissionError::Invalid { source_name: source_name.to_string(), problems: problems.into_vec() })
+            Err(MissionError::Invalid {
+                source_name: source_name.to_string(),
+                problems: problems.into_vec(),
+            })
         }
     }
 
@@ -181,7 +202,10 @@ impl Mission {
         if problems.is_empty() {
             Ok(())
         } else {
-            Err(MissionError::Invalid { source_name: self.source_name(), problems: problems.into_vec() })
+            Err(MissionError::Invalid {
+                source_name: self.source_name(),
+                problems: problems.into_vec(),
+            })
         }
     }
 
@@ -193,8 +217,15 @@ impl Mission {
                 Some(t) => Ok(Atmosphere::Table(t.clone())),
                 None => {
                     let mut problems = Problems::default();
-                    validate::check_atmosphere_available(&mut problems, &self.simulation.models, false);
-                    Err(MissionError::Invalid { source_name: self.source_name(), problems: problems.into_vec() })
+                    validate::check_atmosphere_available(
+                        &mut problems,
+                        &self.simulation.models,
+                        false,
+                    );
+                    Err(MissionError::Invalid {
+                        source_name: self.source_name(),
+                        problems: problems.into_vec(),
+                    })
                 }
             },
         }
@@ -205,7 +236,11 @@ impl Mission {
         let Some(models) = Models::fidelity(degree) else {
             return Err(MissionError::Invalid {
                 source_name: self.source_name(),
-                problems: vec![Problem { field: "simulation.fidelity".into(), value: degree.to_string(), message: "must be an integer from 1 to 5 (MODEL.md §7)".into() }],
+                problems: vec![Problem {
+                    field: "simulation.fidelity".into(),
+                    value: degree.to_string(),
+                    message: "must be an integer from 1 to 5 (MODEL.md §7)".into(),
+                }],
             });
         };
         self.simulation.models = models;

@@ -10,13 +10,15 @@ pub(crate) fn distance(a: &str, b: &str) -> usize {
     for (i, row) in d.iter_mut().enumerate() {
         row[0] = i;
     }
-    for j in 0..=m {
-        d[0][j] = j;
+    for (j, cell) in d[0].iter_mut().enumerate() {
+        *cell = j;
     }
     for i in 1..=n {
         for j in 1..=m {
             let cost = usize::from(a[i - 1] != b[j - 1]);
-            let mut best = (d[i - 1][j] + 1).min(d[i][j - 1] + 1).min(d[i - 1][j - 1] + cost);
+            let mut best = (d[i - 1][j] + 1)
+                .min(d[i][j - 1] + 1)
+                .min(d[i - 1][j - 1] + cost);
             if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
                 best = best.min(d[i - 2][j - 2] + 1);
             }
@@ -32,11 +34,16 @@ pub(crate) fn distance(a: &str, b: &str) -> usize {
 /// (`mass_g` → `mass_kg`).
 pub(crate) fn closest<'a>(word: &str, candidates: &[&'a str]) -> Option<&'a str> {
     let w = word.to_ascii_lowercase();
-    let stem = |s: &str| s.rsplit_once('_').map_or(s.to_string(), |(head, _)| head.to_string());
+    let stem = |s: &str| {
+        s.rsplit_once('_')
+            .map_or(s.to_string(), |(head, _)| head.to_string())
+    };
     let mut best: Option<(usize, &'a str)> = None;
     for &c in candidates {
         let d = distance(&w, c);
-        let plausible = d <= 2 || (w.len() >= 3 && c.starts_with(&format!("{w}_"))) || (w.contains('_') && stem(&w) == stem(c));
+        let plausible = d <= 2
+            || (w.len() >= 3 && c.starts_with(&format!("{w}_")))
+            || (w.contains('_') && stem(&w) == stem(c));
         let better = match best {
             Some((bd, _)) => d < bd,
             None => true,
@@ -58,7 +65,11 @@ pub(crate) fn hint(word: &str, candidates: &[&str]) -> String {
 
 /// "`a`, `b`, `c`".
 pub(crate) fn list(items: &[&str]) -> String {
-    items.iter().map(|s| format!("`{s}`")).collect::<Vec<_>>().join(", ")
+    items
+        .iter()
+        .map(|s| format!("`{s}`"))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 #[cfg(test)]

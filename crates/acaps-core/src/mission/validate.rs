@@ -16,19 +16,30 @@ use super::{EntryState, GuidanceSpec, Mission, Problem, SimulationSettings};
 pub const RTOL_RANGE: (f64, f64) = (1e-14, 1e-2);
 
 /// Problems collected in one pass. At most one problem per field: the
-/// first one found (e.g. "required") hides the consequences of a
-/// placeholder value.
+/// first one found on a field or on its parent (e.g. "required", or a
+/// missing table) hides the consequences of a placeholder value.
 #[derive(Debug, Default)]
 pub(crate) struct Problems(Vec<Problem>);
 
 impl Problems {
     pub fn push(&mut self, field: &str, value: impl Into<String>, message: impl Into<String>) {
         if !self.has(field) {
-            self.0.push(Problem { field: field.to_string(), value: value.into(), message: message.into() });
+            self.0.push(Problem {
+                field: field.to_string(),
+                value: value.into(),
+                message: message.into(),
+            });
         }
     }
+    /// Whether `field` or a parent of it (`vehicle` for `vehicle.mass_kg`,
+    /// `guidance.schedule` for `guidance.schedule[0].time_s`) has a problem.
     pub fn has(&self, field: &str) -> bool {
-        self.0.iter().any(|p| p.field == field)
+        self.0.iter().any(|p| {
+            field == p.field
+                || field
+                    .strip_prefix(p.field.as_str())
+                    .is_some_and(|rest| rest.starts_with('.') || rest.starts_with('['))
+        })
     }
     pub fn is_empty(&self) -> bool {
         self.0.is_empty()
@@ -51,7 +62,11 @@ impl Problems {
         if v.is_finite() {
             return true;
         }
-        self.push(field, fmt_num(v), format!("must be a finite number ({allowed}); nan and inf are not allowed"));
+        self.push(
+            field,
+            fmt_num(v),
+            format!("must be a finite number ({allowed}); nan and inf are not allowed"),
+        );
         false
     }
     /// `v > 0`, `unit` e.g. "kg".
@@ -65,7 +80,11 @@ impl Problems {
     fn non_negative(&mut self, field: &str, v: f64, unit: &str, note: &str) {
         let allowed = format!("≥ 0 {unit}");
         if self.finite(field, v, allowed.trim_end()) && v < 0.0 {
-            self.push(field, fmt_num(v), format!("must be {}{note}", allowed.trim_end()));
+            self.push(
+                field,
+                fmt_num(v),
+                format!("must be {}{note}", allowed.trim_end()),
+            );
         }
     }
     /// Any finite value.
@@ -78,7 +97,13 @@ impl Problems {
 /// no trailing zeros (`87.08`, not `87.08000000000001`).
 pub(crate) fn fmt_num(v: f64) -> String {
     if !v.is_finite() {
-        return if v.is_nan() { "nan".into() } else if v > 0.0 { "inf".into() } else { "-inf".into() };
+        return if v.is_nan() {
+            "nan".into()
+        } else if v > 0.0 {
+            "inf".into()
+        } else {
+            "-inf".into()
+        };
     }
     if v == 0.0 {
         return "0".into();
@@ -89,8 +114,16 @@ pub(crate) fn fmt_num(v: f64) -> String {
     }
     let decimals = (9 - magnitude).clamp(0, 20) as usize;
     let s = format!("{v:.decimals$}");
-    let s = if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s };
-    if s == "-0" { "0".into() } else { s }
+    let s = if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    };
+    if s == "-0" {
+        "0".into()
+    } else {
+        s
+    }
 }
 
 /// A TOML value as written, for [`Problem::value`].
@@ -117,16 +150,33 @@ pub(crate) fn normalise_deg(a: f64) -> f64 {
 pub(crate) fn check_planet(p: &mut Problems, planet: &Planet) {
     p.positive("planet.radius_m", planet.radius_m, "m");
     p.positive("planet.mu_m3_s2", planet.mu_m3_s2, "m³/s²");
-    p.any_finite("planet.rotation_rad_s", planet.rotation_rad_s, "rad/s, negative for retrograde");
+    p.any_finite(
+        "planet.rotation_rad_s",
+        planet.rotation_rad_s,
+        "rad/s, negative for retrograde",
+    );
     p.any_finite("planet.j2", planet.j2, "dimensionless");
     p.any_finite("planet.j3", planet.j3, "dimensionless");
 }
 
 /// `[atmosphere] exponential`. ρ₀ = 0 is allowed (vacuum).
 pub(crate) fn check_exponential(p: &mut Problems, e: &Exponential) {
-    p.non_negative("atmosphere.exponential.density_kg_m3", e.density_kg_m3, "kg/m³", " (0 is a vacuum)");
-    p.any_finite("atmosphere.exponential.reference_altitude_m", e.reference_altitude_m, "m");
-    p.positive("atmosphere.exponential.scale_height_m", e.scale_height_m, "m");
+    p.non_negative(
+        "atmosphere.exponential.density_kg_m3",
+        e.density_kg_m3,
+        "kg/m³",
+        " (0 is a vacuum)",
+    );
+    p.any_finite(
+        "atmosphere.exponential.reference_altitude_m",
+        e.reference_altitude_m,
+        "m",
+    );
+    p.positive(
+        "atmosphere.exponential.scale_height_m",
+        e.scale_height_m,
+        "m",
+    );
 }
 
 /// `[vehicle]`.
@@ -143,16 +193,35 @@ pub(crate) fn check_vehicle(p: &mut Problems, v: &Vehicle) {
         Aerodynamics::DragPolar { cl, cd0, k } => {
             p.any_finite("vehicle.cl", cl, "dimensionless");
             p.positive("vehicle.cd0", cd0, "(dimensionless)");
-            p.non_negative("vehicle.drag_polar_k", k, "(dimensionless)", " (C_D = cd0 + K C_L²)");
+            p.non_negative(
+                "vehicle.drag_polar_k",
+                k,
+                "(dimensionless)",
+                " (C_D = cd0 + K C_L²)",
+            );
         }
     }
 }
 
 /// `[heating]`.
 pub(crate) fn check_heating(p: &mut Problems, h: &Heating) {
-    p.positive("heating.coefficient", h.coefficient, "(SI: q̇ in W/m² from ρ in kg/m³, v in m/s, R_n in m)");
-    p.non_negative("heating.density_exponent", h.density_exponent, "(dimensionless)", "");
-    p.non_negative("heating.velocity_exponent", h.velocity_exponent, "(dimensionless)", "");
+    p.positive(
+        "heating.coefficient",
+        h.coefficient,
+        "(SI: q̇ in W/m² from ρ in kg/m³, v in m/s, R_n in m)",
+    );
+    p.non_negative(
+        "heating.density_exponent",
+        h.density_exponent,
+        "(dimensionless)",
+        "",
+    );
+    p.non_negative(
+        "heating.velocity_exponent",
+        h.velocity_exponent,
+        "(dimensionless)",
+        "",
+    );
 }
 
 /// The state a latitude beyond a pole stands for (MODEL.md §8): latitude
@@ -191,7 +260,11 @@ pub(crate) fn check_entry(p: &mut Problems, e: &EntryState) {
         } else if lat.abs() == 90.0 {
             p.push("entry.latitude_deg", fmt_num(lat), "must be in (−90, 90) deg; ±90 is the pole, where the equations are singular (MODEL.md §8)");
         } else if lat.abs() > 90.0 {
-            p.push("entry.latitude_deg", fmt_num(lat), "must be in (−90, 90) deg");
+            p.push(
+                "entry.latitude_deg",
+                fmt_num(lat),
+                "must be in (−90, 90) deg",
+            );
         }
     }
     p.any_finite("entry.longitude_deg", e.longitude_deg, "deg, positive east");
@@ -201,14 +274,30 @@ pub(crate) fn check_entry(p: &mut Problems, e: &EntryState) {
         p.push("entry.flight_path_angle_deg", fmt_num(g), "must be in (−90, 90) deg (±90 is vertical flight, where the heading is undefined: MODEL.md §8)");
     }
     let a = e.heading_deg;
-    if p.finite("entry.heading_deg", a, "[0, 360) deg, azimuth clockwise from north") && !(0.0..360.0).contains(&a) {
-        p.push("entry.heading_deg", fmt_num(a), format!("must be in [0, 360) deg (azimuth clockwise from north); the same direction is {}", fmt_num(normalise_deg(a))));
+    if p.finite(
+        "entry.heading_deg",
+        a,
+        "[0, 360) deg, azimuth clockwise from north",
+    ) && !(0.0..360.0).contains(&a)
+    {
+        p.push(
+            "entry.heading_deg",
+            fmt_num(a),
+            format!(
+                "must be in [0, 360) deg (azimuth clockwise from north); the same direction is {}",
+                fmt_num(normalise_deg(a))
+            ),
+        );
     }
 }
 
 fn check_command(p: &mut Problems, prefix: &str, c: &Command) {
     p.any_finite(&format!("{prefix}bank_deg"), c.bank_rad.to_degrees(), "deg");
-    p.any_finite(&format!("{prefix}alpha_deg"), c.alpha_rad.to_degrees(), "deg");
+    p.any_finite(
+        &format!("{prefix}alpha_deg"),
+        c.alpha_rad.to_degrees(),
+        "deg",
+    );
     p.non_negative(&format!("{prefix}thrust_n"), c.thrust_n, "N", "");
 }
 
@@ -222,7 +311,11 @@ pub(crate) fn check_guidance(p: &mut Problems, g: &GuidanceSpec, isp_s: f64) {
         GuidanceSpec::Schedule(s) => {
             let nodes = s.nodes();
             if nodes.is_empty() {
-                p.push("guidance.schedule", "[]", "must have at least one node { time_s = …, bank_deg = … }");
+                p.push(
+                    "guidance.schedule",
+                    "[]",
+                    "must have at least one node { time_s = …, bank_deg = … }",
+                );
             }
             let mut previous: Option<f64> = None;
             for (i, n) in nodes.iter().enumerate() {
@@ -238,8 +331,16 @@ pub(crate) fn check_guidance(p: &mut Problems, g: &GuidanceSpec, isp_s: f64) {
             nodes.iter().any(|n| n.command.thrust_n > 0.0)
         }
     };
-    if thrusting && !(isp_s > 0.0) {
-        p.push("vehicle.isp_s", if isp_s == 0.0 { "(not given)".into() } else { fmt_num(isp_s) }, "required, > 0 s, because the guidance commands thrust > 0 N");
+    if thrusting && (isp_s.is_nan() || isp_s <= 0.0) {
+        p.push(
+            "vehicle.isp_s",
+            if isp_s == 0.0 {
+                "(not given)".into()
+            } else {
+                fmt_num(isp_s)
+            },
+            "required, > 0 s, because the guidance commands thrust > 0 N",
+        );
     }
 }
 
@@ -247,19 +348,35 @@ pub(crate) fn check_guidance(p: &mut Problems, g: &GuidanceSpec, isp_s: f64) {
 pub(crate) fn check_simulation(p: &mut Problems, s: &SimulationSettings) {
     if let Some(d) = s.fidelity {
         if !(1..=5).contains(&d) {
-            p.push("simulation.fidelity", d.to_string(), "must be an integer from 1 to 5 (MODEL.md §7)");
+            p.push(
+                "simulation.fidelity",
+                d.to_string(),
+                "must be an integer from 1 to 5 (MODEL.md §7)",
+            );
         }
     }
     p.positive("simulation.duration_s", s.duration_s, "s");
-    p.positive("simulation.interface_altitude_m", s.interface_altitude_m, "m");
+    p.positive(
+        "simulation.interface_altitude_m",
+        s.interface_altitude_m,
+        "m",
+    );
     p.positive("simulation.output_step_s", s.output_step_s, "s");
     let (lo, hi) = RTOL_RANGE;
     if p.finite("simulation.rtol", s.rtol, "[1e-14, 1e-2]") && !(lo..=hi).contains(&s.rtol) {
-        p.push("simulation.rtol", fmt_num(s.rtol), "must be in [1e-14, 1e-2] (relative tolerance, dimensionless)");
+        p.push(
+            "simulation.rtol",
+            fmt_num(s.rtol),
+            "must be in [1e-14, 1e-2] (relative tolerance, dimensionless)",
+        );
     }
     let h = s.local_mean_solar_time_h;
     if p.finite("simulation.local_mean_solar_time_h", h, "[0, 24) h") && !(0.0..24.0).contains(&h) {
-        p.push("simulation.local_mean_solar_time_h", fmt_num(h), "must be in [0, 24) h");
+        p.push(
+            "simulation.local_mean_solar_time_h",
+            fmt_num(h),
+            "must be in [0, 24) h",
+        );
     }
 }
 
@@ -305,14 +422,28 @@ mod tests {
 
     #[test]
     fn pole_equivalent() {
-        let e = EntryState { altitude_m: 1.0, latitude_deg: 92.92, longitude_deg: 186.9, speed_m_s: 1.0, flight_path_angle_deg: -10.0, heading_deg: 70.0 };
+        let e = EntryState {
+            altitude_m: 1.0,
+            latitude_deg: 92.92,
+            longitude_deg: 186.9,
+            speed_m_s: 1.0,
+            flight_path_angle_deg: -10.0,
+            heading_deg: 70.0,
+        };
         let q = equivalent_over_pole(&e).unwrap_or(e);
         assert!((q.latitude_deg - 87.08).abs() < 1e-9);
         assert!((q.longitude_deg - 6.9).abs() < 1e-9);
         assert!((q.heading_deg - 250.0).abs() < 1e-9);
-        let s = EntryState { latitude_deg: -100.0, ..e };
+        let s = EntryState {
+            latitude_deg: -100.0,
+            ..e
+        };
         assert!((equivalent_over_pole(&s).map_or(0.0, |q| q.latitude_deg) + 80.0).abs() < 1e-12);
-        assert!(equivalent_over_pole(&EntryState { latitude_deg: 45.0, ..e }).is_none());
+        assert!(equivalent_over_pole(&EntryState {
+            latitude_deg: 45.0,
+            ..e
+        })
+        .is_none());
     }
 
     #[test]
