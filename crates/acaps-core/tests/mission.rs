@@ -942,3 +942,23 @@ proptest! {
         let _ = load(&with(&[(key.0, key.1, value)]));
     }
 }
+
+#[test]
+fn problems_come_in_file_format_order() {
+    let text = with(&[
+        ("simulation", "rtol", "1"),
+        ("entry", "speed_m_s", "0"),
+        ("vehicle", "mas_kg", "1"),
+        ("zzz", "a", "1"),
+    ]);
+    let fields: Vec<String> = problems(&text).into_iter().map(|p| p.field).collect();
+    assert_eq!(
+        fields,
+        [
+            "vehicle.mas_kg",
+            "entry.speed_m_s",
+            "simulation.rtol",
+            "zzz"
+        ]
+    );
+}

@@ -1,10 +1,20 @@
 //! Mission files (TOML, serde) and their validation.
 //!
-//! A mission file is parsed into [`MissionFile`] (the serde mirror of the
-//! TOML, `deny_unknown_fields`), merged with the planet preset, and turned
-//! into a [`Mission`] by one validation pass that reports every problem it
-//! finds with the field name, the value and what is allowed.
-//! The keys are those of `missions/mars2007.toml`; see `docs/mission-format.md`.
+//! Loading is one pass that reports every problem it finds, each with the
+//! dotted field name, the value as written and what is allowed:
+//!
+//! 1. TOML syntax (`MissionError::Syntax`, with line and column);
+//! 2. the raw table is checked against the key schema (`file.rs`): unknown
+//!    tables and keys (with "did you mean …?"), wrong types;
+//! 3. the remaining keys are deserialized into the serde mirror of the file
+//!    (`deny_unknown_fields`) and merged with the planet preset and the
+//!    defaults (`build.rs`): required keys, exclusive keys, preset, table,
+//!    gravity and atmosphere names, table files;
+//! 4. the range checks of `validate.rs` run on the built [`Mission`] — the
+//!    same functions as [`Mission::validate`].
+//!
+//! The keys are those of `missions/mars2007.toml`; the reference of every
+//! key (unit, default, range) is `docs/mission-format.md`.
 
 use std::path::{Path, PathBuf};
 

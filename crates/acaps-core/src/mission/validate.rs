@@ -48,8 +48,18 @@ impl Problems {
     pub fn list(&self) -> &[Problem] {
         &self.0
     }
+    /// The problems in the order of the file format (name, planet, …,
+    /// simulation; unknown tables last), in the order found within a table.
     pub fn into_vec(self) -> Vec<Problem> {
-        self.0
+        let mut problems = self.0;
+        let root = super::file::ROOT;
+        problems.sort_by_key(|p| {
+            let table = p.field.split(['.', '[']).next().unwrap_or("");
+            root.iter()
+                .position(|k| k.name == table)
+                .unwrap_or(root.len())
+        });
+        problems
     }
 
     /// Reports a field that must be given.
