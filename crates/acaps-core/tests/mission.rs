@@ -962,3 +962,48 @@ fn problems_come_in_file_format_order() {
         ]
     );
 }
+
+#[test]
+fn validate_catches_fidelity_models_mismatch() {
+    let mut m = load(BASE).expect("valid");
+    m.simulation.models.rotating = false;
+    rejects_mission(&m, "simulation.fidelity", "does not match the models");
+    m.simulation.fidelity = None;
+    assert!(m.validate().is_ok());
+}
+
+#[track_caller]
+fn rejects_mission(m: &Mission, field: &str, phrase: &str) {
+    match m.validate() {
+        Err(MissionError::Invalid { problems, .. }) => {
+            let p = problems
+                .iter()
+                .find(|p| p.field == field)
+                .unwrap_or_else(|| panic!("no problem on {field}: {problems:?}"));
+            assert!(p.message.contains(phrase), "{p}");
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+proptest! {
+    /// The state suggested for a latitude beyond a pole is itself valid, and
+    /// folding it back gives the original state (MODEL.md §8 is an involution
+    /// up to the 360° normalisation).
+    #[test]
+    fn pole_equivalent_is_valid(lat in 90.0001f64..180.0, north in any::<bool>(), lon in 0.0f64..360.0, az in 0.0f64..360.0) {
+        let lat = if north { lat } else { -lat };
+        let mut m = load(BASE).expect("valid");
+        m.entry.latitude_deg = lat;
+        m.entry.longitude_deg = lon;
+        m.entry.heading_deg = az;
+        prop_assert!(m.validate().is_err());
+        let eq = acaps_core::mission::equivalent_over_pole(&m.entry).expect("beyond the pole");
+        m.entry = eq;
+        prop_assert!(m.validate().is_ok(), "{:?}", m.validate());
+        prop_assert!((eq.latitude_deg.abs() - (180.0 - lat.abs())).abs() < 1e-9);
+        prop_assert_eq!(eq.latitude_deg.signum(), lat.signum());
+        let back = (eq.heading_deg + 180.0) % 360.0;
+        prop_assert!((back - az).abs() < 1e-9 || (back - az).abs() > 360.0 - 1e-9);
+    }
+}

@@ -22,10 +22,11 @@ use thiserror::Error;
 
 mod build;
 mod file;
+mod settings;
 mod suggest;
 mod validate;
 
-pub use build::{
+pub use settings::{
     DEFAULT_DURATION_S, DEFAULT_FIDELITY, DEFAULT_LMST_H, DEFAULT_OUTPUT_STEP_S, DEFAULT_RTOL,
 };
 use validate::Problems;

@@ -357,12 +357,22 @@ pub(crate) fn check_guidance(p: &mut Problems, g: &GuidanceSpec, isp_s: f64) {
 /// `[simulation]`.
 pub(crate) fn check_simulation(p: &mut Problems, s: &SimulationSettings) {
     if let Some(d) = s.fidelity {
-        if !(1..=5).contains(&d) {
-            p.push(
+        match Models::fidelity(d) {
+            None => p.push(
                 "simulation.fidelity",
                 d.to_string(),
                 "must be an integer from 1 to 5 (MODEL.md §7)",
-            );
+            ),
+            // A program changed `models` but not `fidelity` (or the reverse).
+            Some(m) if m != s.models => p.push(
+                "simulation.fidelity",
+                d.to_string(),
+                format!(
+                    "does not match the models ({}); use Mission::set_fidelity, or set fidelity to None for a custom combination",
+                    s.models.describe()
+                ),
+            ),
+            Some(_) => {}
         }
     }
     p.positive("simulation.duration_s", s.duration_s, "s");
