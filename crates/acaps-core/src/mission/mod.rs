@@ -1,10 +1,20 @@
 //! Mission files (TOML, serde) and their validation.
 //!
-//! A mission file is parsed into [`MissionFile`] (the serde mirror of the
-//! TOML, `deny_unknown_fields`), merged with the planet preset, and turned
-//! into a [`Mission`] by one validation pass that reports every problem it
-//! finds with the field name, the value and what is allowed.
-//! The keys are those of `missions/mars2007.toml`; see `docs/mission-format.md`.
+//! Loading is one pass that reports every problem it finds, each with the
+//! dotted field name, the value as written and what is allowed:
+//!
+//! 1. TOML syntax (`MissionError::Syntax`, with line and column);
+//! 2. the raw table is checked against the key schema (`file.rs`): unknown
+//!    tables and keys (with "did you mean …?"), wrong types;
+//! 3. the remaining keys are deserialized into the serde mirror of the file
+//!    (`deny_unknown_fields`) and merged with the planet preset and the
+//!    defaults (`build.rs`): required keys, exclusive keys, preset, table,
+//!    gravity and atmosphere names, table files;
+//! 4. the range checks of `validate.rs` run on the built [`Mission`] — the
+//!    same functions as [`Mission::validate`].
+//!
+//! The keys are those of `missions/mars2007.toml`; the reference of every
+//! key (unit, default, range) is `docs/mission-format.md`.
 
 use std::path::{Path, PathBuf};
 
@@ -12,12 +22,15 @@ use thiserror::Error;
 
 mod build;
 mod file;
+mod settings;
 mod suggest;
 mod validate;
 
-pub use build::{DEFAULT_DURATION_S, DEFAULT_FIDELITY, DEFAULT_LMST_H, DEFAULT_OUTPUT_STEP_S, DEFAULT_RTOL};
-pub use validate::{equivalent_over_pole, RTOL_RANGE};
+pub use settings::{
+    DEFAULT_DURATION_S, DEFAULT_FIDELITY, DEFAULT_LMST_H, DEFAULT_OUTPUT_STEP_S, DEFAULT_RTOL,
+};
 use validate::Problems;
+pub use validate::{equivalent_over_pole, RTOL_RANGE};
 
 use crate::atmosphere::{Atmosphere, Exponential, Table};
 use crate::dynamics::{AtmosphereKind, Models};
@@ -49,9 +62,15 @@ pub enum MissionError {
     #[error("cannot read mission file {path}: {message}")]
     Io { path: String, message: String },
     #[error("{source_name}: TOML syntax error: {message}")]
-    Syntax { source_name: String, message: String },
+    Syntax {
+        source_name: String,
+        message: String,
+    },
     #[error("{source_name}: {} problem(s):\n{}", problems.len(), problems.iter().map(|p| format!("  - {p}")).collect::<Vec<_>>().join("\n"))]
-    Invalid { source_name: String, problems: Vec<Problem> },
+    Invalid {
+        source_name: String,
+        problems: Vec<Problem>,
+    },
 }
 
 /// The entry state, SI and degrees, as the mission file gives it.
@@ -121,7 +140,10 @@ impl Mission {
     /// ```
     pub fn from_file(path: impl AsRef<Path>) -> Result<Self, MissionError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|e| MissionError::Io { path: path.display().to_string(), message: e.to_string() })?;
+        let text = std::fs::read_to_string(path).map_err(|e| MissionError::Io {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })?;
         let base_dir = match path.parent() {
             Some(d) if !d.as_os_str().is_empty() => d,
             _ => Path::new("."),
@@ -144,8 +166,15 @@ impl Mission {
     /// let MissionError::Invalid { problems, .. } = err else { panic!() };
     /// assert!(problems.iter().any(|p| p.field == "vehicle.mas_kg" && p.message.contains("did you mean `mass_kg`?")));
     /// ```
-    pub fn from_toml_str(text: &str, source_name: &str, base_dir: &Path) -> Result<Self, MissionError> {
-        let mut table: toml::Table = toml::from_str(text).map_err(|e| MissionError::Syntax { source_name: source_name.to_string(), message: syntax_message(text, &e) })?;
+    pub fn from_toml_str(
+        text: &str,
+        source_name: &str,
+        base_dir: &Path,
+    ) -> Result<Self, MissionError> {
+        let mut table: toml::Table = toml::from_str(text).map_err(|e| MissionError::Syntax {
+            source_name: source_name.to_string(),
+            message: syntax_message(text, &e),
+        })?;
         let mut problems = Problems::default();
         file::check_keys(&mut table, file::ROOT, "", &mut problems);
         // After check_keys only known keys of the right type remain, so this
@@ -162,7 +191,10 @@ impl Mission {
         if problems.is_empty() {
             Ok(mission)
         } else {
-            Err(MissionError::Invalid { source_name: source_name.to_string(), problems: problems.into_vec() })
+            Err(MissionError::Invalid {
+                source_name: source_name.to_string(),
+                problems: problems.into_vec(),
+            })
         }
     }
 
@@ -181,7 +213,10 @@ impl Mission {
         if problems.is_empty() {
             Ok(())
         } else {
-            Err(MissionError::Invalid { source_name: self.source_name(), problems: problems.into_vec() })
+            Err(MissionError::Invalid {
+                source_name: self.source_name(),
+                problems: problems.into_vec(),
+            })
         }
     }
 
@@ -193,8 +228,15 @@ impl Mission {
                 Some(t) => Ok(Atmosphere::Table(t.clone())),
                 None => {
                     let mut problems = Problems::default();
-                    validate::check_atmosphere_available(&mut problems, &self.simulation.models, false);
-                    Err(MissionError::Invalid { source_name: self.source_name(), problems: problems.into_vec() })
+                    validate::check_atmosphere_available(
+                        &mut problems,
+                        &self.simulation.models,
+                        false,
+                    );
+                    Err(MissionError::Invalid {
+                        source_name: self.source_name(),
+                        problems: problems.into_vec(),
+                    })
                 }
             },
         }
@@ -205,7 +247,11 @@ impl Mission {
         let Some(models) = Models::fidelity(degree) else {
             return Err(MissionError::Invalid {
                 source_name: self.source_name(),
-                problems: vec![Problem { field: "simulation.fidelity".into(), value: degree.to_string(), message: "must be an integer from 1 to 5 (MODEL.md §7)".into() }],
+                problems: vec![Problem {
+                    field: "simulation.fidelity".into(),
+                    value: degree.to_string(),
+                    message: "must be an integer from 1 to 5 (MODEL.md §7)".into(),
+                }],
             });
         };
         self.simulation.models = models;
