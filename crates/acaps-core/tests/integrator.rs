@@ -200,9 +200,9 @@ fn kepler_dense_output_adaptive() {
             let seg = s.segment();
             assert_eq!(seg.eval(seg.t_start()), *s.x_prev());
             let at_end = seg.eval(seg.t_end());
-            for i in 0..4 {
-                assert!((at_end[i] - s.x()[i]).abs() <= 4.0 * f64::EPSILON * s.x()[i].abs().max(1.0));
-                assert_eq!(s.dense_component(i, s.t()), at_end[i]);
+            for (i, &xi) in at_end.iter().enumerate() {
+                assert!((xi - s.x()[i]).abs() <= 4.0 * f64::EPSILON * s.x()[i].abs().max(1.0));
+                assert_eq!(s.dense_component(i, s.t()), xi);
             }
             end_err = end_err.max(d(s.x(), &exact(s.t())));
             for th in [0.25, 0.5, 0.75] {
