@@ -167,7 +167,25 @@ impl<const N: usize> Dopri5<N> {
     ///
     /// Errors: [`IntegratorError::InvalidOption`] for invalid options or a
     /// non-finite `t0`/`t_end`; [`IntegratorError::NonFiniteState`] if `x0`
-    /// or f(t0, x0) is not finite. See [`Dopri5`] for an example.
+    /// or f(t0, x0) is not finite.
+    ///
+    /// ```
+    /// use acaps_core::integrator::{Dopri5, IntegratorError, OdeSystem, Options};
+    /// struct Decay;
+    /// impl OdeSystem<1> for Decay {
+    ///     fn rhs(&mut self, _t: f64, x: &[f64; 1], dx: &mut [f64; 1]) { dx[0] = -x[0]; }
+    /// }
+    /// // Backwards from t = 0 to t = −1 (the direction comes from t_end).
+    /// let solver = Dopri5::new(&mut Decay, 0.0, [1.0], -1.0, Options::uniform(1e-9, 1e-12))?;
+    /// assert!(solver.step_size() < 0.0);
+    /// assert_eq!(solver.stats().rhs_evaluations, 2); // f(t0, x0) + initial step selection
+    /// let bad = Options { rtol: [-1.0], ..Options::uniform(1e-9, 1e-12) };
+    /// assert!(matches!(
+    ///     Dopri5::new(&mut Decay, 0.0, [1.0], 1.0, bad),
+    ///     Err(IntegratorError::InvalidOption { field: "rtol", .. })
+    /// ));
+    /// # Ok::<(), IntegratorError>(())
+    /// ```
     pub fn new<S: OdeSystem<N>>(
         system: &mut S,
         t0: f64,
@@ -237,6 +255,28 @@ impl<const N: usize> Dopri5<N> {
     /// offending component (else [`IntegratorError::StepSizeUnderflow`]).
     /// [`IntegratorError::TooManySteps`] once `max_steps` attempts were made.
     /// The solver is left at the last accepted step on error.
+    ///
+    /// ```
+    /// use acaps_core::integrator::{Dopri5, OdeSystem, Options};
+    /// struct Decay;
+    /// impl OdeSystem<1> for Decay {
+    ///     fn rhs(&mut self, _t: f64, x: &[f64; 1], dx: &mut [f64; 1]) { dx[0] = -x[0]; }
+    /// }
+    /// let mut ode = Decay;
+    /// let mut solver = Dopri5::new(&mut ode, 0.0, [1.0], 10.0, Options::uniform(1e-9, 1e-12))?;
+    /// // Stop on a "guidance tick" at t = 0.25, then go on to 10.
+    /// while solver.t() != 0.25 {
+    ///     solver.step(&mut ode, 0.25)?;
+    ///     assert!(solver.t() <= 0.25);
+    /// }
+    /// let steps = solver.stats().steps_accepted;
+    /// solver.step(&mut ode, 0.25)?; // already there: a no-op
+    /// assert_eq!(solver.stats().steps_accepted, steps);
+    /// solver.step(&mut ode, 10.0)?;
+    /// let t_mid = 0.5 * (solver.t_prev() + solver.t());
+    /// assert!((solver.dense(t_mid)[0] - (-t_mid).exp()).abs() < 1e-8);
+    /// # Ok::<(), acaps_core::integrator::IntegratorError>(())
+    /// ```
     pub fn step<S: OdeSystem<N>>(&mut self, system: &mut S, t_stop: f64) -> Result<(), IntegratorError> {
         if !t_stop.is_finite() || (t_stop - self.t) * self.dir < 0.0 {
             return Err(IntegratorError::InvalidOption {
@@ -508,174 +548,4 @@ fn hinit<const N: usize, S: OdeSystem<N>>(
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// x' = −x (closed form e^−t).
-    struct Decay;
-    impl OdeSystem<1> for Decay {
-        fn rhs(&mut self, _t: f64, x: &[f64; 1], dx: &mut [f64; 1]) {
-            dx[0] = -x[0];
-        }
-    }
-
-    /// x' = x² from x(0) = 1: x = 1/(1 − t), blows up at t = 1.
-    struct BlowUp;
-    impl OdeSystem<1> for BlowUp {
-        fn rhs(&mut self, _t: f64, x: &[f64; 1], dx: &mut [f64; 1]) {
-            dx[0] = x[0] * x[0];
-        }
-    }
-
-    fn run<S: OdeSystem<N>, const N: usize>(
-        sys: &mut S,
-        t0: f64,
-        x0: [f64; N],
-        t_end: f64,
-        opts: Options<N>,
-    ) -> Result<Dopri5<N>, IntegratorError> {
-        let mut s = Dopri5::new(sys, t0, x0, t_end, opts)?;
-        while s.t() != t_end {
-            s.step(sys, t_end)?;
-        }
-        Ok(s)
-    }
-
-    /// Least-squares slope of log y against log x.
-    fn slope(x: &[f64], y: &[f64]) -> f64 {
-        let lx: Vec<f64> = x.iter().map(|v| v.ln()).collect();
-        let ly: Vec<f64> = y.iter().map(|v| v.ln()).collect();
-        let n = lx.len() as f64;
-        let (mx, my) = (lx.iter().sum::<f64>() / n, ly.iter().sum::<f64>() / n);
-        let sxy: f64 = lx.iter().zip(&ly).map(|(a, b)| (a - mx) * (b - my)).sum();
-        let sxx: f64 = lx.iter().map(|a| (a - mx).powi(2)).sum();
-        sxy / sxx
-    }
-
-    /// Reference: e^−t. DOPRI5 with local extrapolation has global error
-    /// ∝ tol (tolerance proportionality, HNW I §II.4): the slope of
-    /// log(error) against log(rtol) over 1e-4…1e-10 must be 1 ± 0.2.
-    #[test]
-    fn adaptive_error_is_proportional_to_tolerance() {
-        let tols = [1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10];
-        let errs: Vec<f64> = tols
-            .iter()
-            .map(|&tol| {
-                let s = run(&mut Decay, 0.0, [1.0], 10.0, Options::uniform(tol, tol)).unwrap();
-                ((s.x()[0] - (-10f64).exp()) / (-10f64).exp()).abs()
-            })
-            .collect();
-        let k = slope(&tols, &errs);
-        println!("decay: errors {errs:?}, slope {k:.3}");
-        assert!((0.8..=1.2).contains(&k), "slope {k}");
-    }
-
-    /// Reference: e^−t at t = 2 with fixed steps (max_step = initial_step =
-    /// h, tolerances so loose that no step is rejected): a 5th-order method
-    /// has global error ∝ h⁵; the log-log slope must be 5 ± 0.3 (the
-    /// higher-order terms at the largest h account for the margin).
-    #[test]
-    fn fixed_step_error_is_fifth_order() {
-        let hs = [0.2, 0.1, 0.05, 0.025];
-        let errs: Vec<f64> = hs
-            .iter()
-            .map(|&h| {
-                let opts = Options { max_step: h, initial_step: Some(h), ..Options::uniform(1e3, 1e3) };
-                let s = run(&mut Decay, 0.0, [1.0], 2.0, opts).unwrap();
-                let st = s.stats();
-                assert_eq!((st.steps_accepted, st.steps_rejected), ((2.0 / h).round() as usize, 0));
-                (s.x()[0] - (-2f64).exp()).abs()
-            })
-            .collect();
-        let k = slope(&hs, &errs);
-        println!("fixed step: errors {errs:?}, slope {k:.3}");
-        assert!((4.7..=5.3).contains(&k), "slope {k}");
-    }
-
-    /// Accounting stated in the module doc: 1 (f0) + 1 (hinit) + 6 per
-    /// attempt + 1 per restart. Exact integer identity.
-    #[test]
-    fn stats_accounting() {
-        let mut s = run(&mut BlowUp, 0.0, [1.0], 0.99, Options::uniform(1e-8, 1e-8)).unwrap();
-        let st = s.stats();
-        assert_eq!(st.rhs_evaluations, 6 * (st.steps_accepted + st.steps_rejected) + 2);
-        s.restart(&mut BlowUp, 0.99, [100.0]).unwrap();
-        assert_eq!(s.stats().rhs_evaluations, st.rhs_evaluations + 1);
-        // A far too large first step forces rejections.
-        let opts = Options { initial_step: Some(1.0), ..Options::uniform(1e-10, 1e-10) };
-        let st = run(&mut Decay, 0.0, [1.0], 1.0, opts).unwrap().stats();
-        assert!(st.steps_rejected > 0, "want a case with rejections: {st:?}");
-        assert_eq!(st.rhs_evaluations, 6 * (st.steps_accepted + st.steps_rejected) + 1);
-    }
-
-    /// Steps land exactly on t_stop in both directions; a call at t_stop
-    /// is a no-op; a t_stop behind t is an error; the dense output is x_prev
-    /// at t_prev (bitwise: θ = 0) and x at t (θ = 1, to 2 ulps).
-    #[test]
-    fn lands_on_t_stop_and_dense_ends_are_exact() {
-        for (t_end, stops) in [(1.0, [0.3, 0.7, 1.0]), (-1.0, [-0.3, -0.7, -1.0])] {
-            let mut s = Dopri5::new(&mut Decay, 0.0, [1.0], t_end, Options::uniform(1e-9, 1e-9)).unwrap();
-            for t_stop in stops {
-                while s.t() != t_stop {
-                    s.step(&mut Decay, t_stop).unwrap();
-                    assert_eq!(s.dense(s.t_prev()), *s.x_prev());
-                    assert!((s.dense(s.t())[0] - s.x()[0]).abs() <= 2.0 * f64::EPSILON * s.x()[0].abs());
-                    assert!((s.t() - t_stop) * t_end <= 0.0);
-                }
-                let before = (s.t_prev(), s.stats());
-                s.step(&mut Decay, t_stop).unwrap();
-                assert_eq!(before, (s.t_prev(), s.stats()));
-            }
-            assert!((s.x()[0] - (-t_end).exp()).abs() < 1e-8);
-            assert!(matches!(s.step(&mut Decay, 0.0), Err(IntegratorError::InvalidOption { field: "t_stop", .. })));
-        }
-    }
-
-    /// x' = x² blows up at t = 1: integrating towards 2 must end in an error
-    /// value (the step size underflows near t = 1), not a panic, and the
-    /// solver stops at the singularity (|t − 1| < 1e-6: at rtol 1e-8 the
-    /// numerical solution, finite, can pass t = 1 by ~1e-9 before h
-    /// underflows).
-    #[test]
-    fn blow_up_is_an_error_value() {
-        let err = run(&mut BlowUp, 0.0, [1.0], 2.0, Options::uniform(1e-8, 1e-8)).unwrap_err();
-        println!("blow-up: {err}");
-        match err {
-            IntegratorError::StepSizeUnderflow { t, .. } | IntegratorError::NonFiniteState { t, .. } => {
-                assert!((t - 1.0).abs() < 1e-6, "t = {t}");
-            }
-            other => panic!("unexpected {other:?}"),
-        }
-    }
-
-    #[test]
-    fn too_many_steps() {
-        let opts = Options { max_steps: 5, ..Options::uniform(1e-12, 1e-12) };
-        let err = run(&mut Decay, 0.0, [1.0], 100.0, opts).unwrap_err();
-        assert!(matches!(err, IntegratorError::TooManySteps { max_steps: 5, .. }), "{err:?}");
-    }
-
-    #[test]
-    fn invalid_options_are_rejected() {
-        let base = Options::<1>::uniform(1e-8, 1e-8);
-        let cases = [
-            ("rtol", Options { rtol: [-1e-8], ..base.clone() }),
-            ("atol", Options { atol: [f64::NAN], ..base.clone() }),
-            ("atol", Options { atol: [0.0], ..base.clone() }),
-            ("max_step", Options { max_step: 0.0, ..base.clone() }),
-            ("max_step", Options { max_step: f64::NAN, ..base.clone() }),
-            ("max_steps", Options { max_steps: 0, ..base.clone() }),
-            ("initial_step", Options { initial_step: Some(0.0), ..base.clone() }),
-        ];
-        for (name, opts) in cases {
-            match Dopri5::new(&mut Decay, 0.0, [1.0], 1.0, opts) {
-                Err(IntegratorError::InvalidOption { field, .. }) => assert_eq!(field, name),
-                other => panic!("{name}: {other:?}"),
-            }
-        }
-        assert!(matches!(
-            Dopri5::new(&mut Decay, 0.0, [f64::NAN], 1.0, base),
-            Err(IntegratorError::NonFiniteState { component: 0, .. })
-        ));
-    }
-}
+mod tests;
