@@ -147,8 +147,10 @@ pub struct Dopri5<const N: usize> {
     /// +1 or −1: the integration direction (sign of t_end − t0; +1 if equal).
     dir: f64,
     options: Options<N>,
-    /// Previous accepted error norm, for the PI controller.
-    err_old: f64,
+    /// ln of the previous accepted error norm (≥ ln ERR_OLD_MIN), for the PI
+    /// controller (kept as a logarithm: one ln and one exp per step instead
+    /// of two `powf`).
+    ln_err_old: f64,
     /// The last attempt was rejected: the next accepted step may not grow.
     rejected_last: bool,
     stats: Stats,
@@ -228,7 +230,7 @@ impl<const N: usize> Dopri5<N> {
             h_abs,
             dir,
             options,
-            err_old: ERR_OLD_MIN,
+            ln_err_old: ERR_OLD_MIN.ln(),
             rejected_last: false,
             stats,
         })
@@ -377,9 +379,10 @@ impl<const N: usize> Dopri5<N> {
 
         // Stabilised PI control (DOPRI5): fac = err^EXPO1 / err_old^β,
         // h_new = h · SAFETY / fac, with h_new/h in [FAC_MIN, FAC_MAX].
-        let fac11 = err.powf(EXPO1);
+        // ln 0 = −∞ gives fac = 0 (then bounded by FAC_MAX), as err^EXPO1 would.
+        let ln_err = err.ln();
         if err <= 1.0 {
-            let fac_pi = fac11 / self.err_old.powf(BETA) / SAFETY;
+            let fac_pi = (EXPO1 * ln_err - BETA * self.ln_err_old).exp() / SAFETY;
             let mut h_new = h.abs() / fac_pi.clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
             if clipped {
                 h_new = h_new.max(self.h_abs.min(h.abs() / fac_pi));
@@ -388,7 +391,7 @@ impl<const N: usize> Dopri5<N> {
             if self.rejected_last {
                 h_new = h_new.min(h.abs());
             }
-            self.err_old = err.max(ERR_OLD_MIN);
+            self.ln_err_old = ln_err.max(ERR_OLD_MIN.ln());
             self.rejected_last = false;
             self.segment = DenseSegment::from_step(t, t_new, h, &x, &x_new, &k1, &k3, &k4, &k5, &k6, &k7);
             self.t = t_new;
@@ -399,6 +402,7 @@ impl<const N: usize> Dopri5<N> {
             Attempt::Accepted
         } else {
             // Rejected: the plain (non-PI) estimate, shrink by at most 1/FAC_MIN.
+            let fac11 = (EXPO1 * ln_err).exp();
             self.h_abs = h.abs() / (fac11 / SAFETY).min(1.0 / FAC_MIN);
             self.rejected_last = true;
             self.stats.steps_rejected += 1;
