@@ -11,7 +11,8 @@
 //! `rhs_evaluations = 6·(accepted + rejected) + 1 + [hinit] + restarts`.
 
 use super::tableau::*;
-use super::{DenseSegment, IntegratorError, OdeSystem};
+use super::hinit::hinit;
+use super::{DenseSegment, IntegratorError, OdeSystem, Options};
 
 /// Safety factor on the optimal step size (DOPRI5's `SAFE` = 0.9, HNW I
 /// eq. (4.13)): aim slightly below the step that would give err = 1.
@@ -37,74 +38,6 @@ const UNDERFLOW_ULPS: f64 = 10.0;
 /// Shrink factor after a step whose trial produced a non-finite state or
 /// derivative (the smallest allowed ratio, [`FAC_MIN`]).
 const NONFINITE_SHRINK: f64 = FAC_MIN;
-
-/// Integrator options. Tolerances are per component: the error of
-/// component i is measured against `atol[i] + rtol[i] * max(|x_old|, |x_new|)`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Options<const N: usize> {
-    pub rtol: [f64; N],
-    pub atol: [f64; N],
-    /// Largest allowed |h| (default: infinity).
-    pub max_step: f64,
-    /// Largest number of steps (accepted + rejected) before giving up.
-    pub max_steps: usize,
-    /// Initial step; `None` selects it by Hairer's algorithm.
-    pub initial_step: Option<f64>,
-}
-
-/// Default `max_steps` (as DOPRI5's `NMAX` default).
-const DEFAULT_MAX_STEPS: usize = 100_000;
-
-impl<const N: usize> Options<N> {
-    /// The same `rtol` and `atol` for every component, `max_step` = ∞,
-    /// `max_steps` = 100 000, automatic initial step.
-    ///
-    /// ```
-    /// use acaps_core::integrator::Options;
-    /// let options = Options::<4>::uniform(1e-10, 1e-12);
-    /// assert_eq!(options.rtol, [1e-10; 4]);
-    /// assert_eq!(options.max_steps, 100_000);
-    /// ```
-    pub fn uniform(rtol: f64, atol: f64) -> Self {
-        Self {
-            rtol: [rtol; N],
-            atol: [atol; N],
-            max_step: f64::INFINITY,
-            max_steps: DEFAULT_MAX_STEPS,
-            initial_step: None,
-        }
-    }
-
-    /// Checks every option; the first invalid one is reported.
-    fn validate(&self) -> Result<(), IntegratorError> {
-        const POSITIVE: &str = "must be finite and > 0";
-        for (field, values) in [("rtol", &self.rtol), ("atol", &self.atol)] {
-            if let Some(&value) = values.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
-                return Err(IntegratorError::InvalidOption { field, value, allowed: POSITIVE });
-            }
-        }
-        if self.max_step.is_nan() || self.max_step <= 0.0 {
-            return Err(IntegratorError::InvalidOption {
-                field: "max_step",
-                value: self.max_step,
-                allowed: "must be > 0 (may be infinite)",
-            });
-        }
-        if self.max_steps == 0 {
-            return Err(IntegratorError::InvalidOption { field: "max_steps", value: 0.0, allowed: "must be ≥ 1" });
-        }
-        if let Some(h) = self.initial_step {
-            if !(h.is_finite() && h != 0.0) {
-                return Err(IntegratorError::InvalidOption {
-                    field: "initial_step",
-                    value: h,
-                    allowed: "must be finite and non-zero (its sign is ignored)",
-                });
-            }
-        }
-        Ok(())
-    }
-}
 
 /// Work counters.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -502,53 +435,6 @@ enum Attempt {
     /// Rejected because a stage was not finite (first such component of the
     /// new state or derivative).
     NonFinite(usize),
-}
-
-/// Hairer's initial step (HNW I §II.4, "Starting step size"; DOPRI5's
-/// `HINIT`, order 5): h0 = 0.01·‖x0‖/‖f0‖, one explicit Euler step to
-/// estimate the second derivative, then h1 = (0.01/max(‖f'‖, ‖f0‖))^(1/5),
-/// h = min(100·h0, h1, h_max). Norms are scaled by atol + rtol·|x0| (not
-/// divided by N, as in DOPRI5). Makes one call of f.
-fn hinit<const N: usize, S: OdeSystem<N>>(
-    system: &mut S,
-    t0: f64,
-    x0: &[f64; N],
-    f0: &[f64; N],
-    dir: f64,
-    h_max: f64,
-    options: &Options<N>,
-) -> f64 {
-    let sk = |i: usize| options.atol[i] + options.rtol[i] * x0[i].abs();
-    let (mut dnf, mut dny) = (0.0, 0.0);
-    for i in 0..N {
-        dnf += (f0[i] / sk(i)).powi(2);
-        dny += (x0[i] / sk(i)).powi(2);
-    }
-    // 1e-10 / 1e-6: DOPRI5's thresholds below which ‖x0‖ or ‖f0‖ is "zero"
-    // and its fall-back first guess.
-    let mut h = if dnf <= 1e-10 || dny <= 1e-10 { 1e-6 } else { (dny / dnf).sqrt() * 0.01 };
-    h = h.min(h_max);
-    let mut x1 = [0.0; N];
-    for i in 0..N {
-        x1[i] = x0[i] + dir * h * f0[i];
-    }
-    let mut f1 = [0.0; N];
-    system.rhs(t0 + dir * h, &x1, &mut f1);
-    let mut der2 = 0.0;
-    for i in 0..N {
-        der2 += ((f1[i] - f0[i]) / sk(i)).powi(2);
-    }
-    let der2 = der2.sqrt() / h;
-    let der12 = der2.max(dnf.sqrt());
-    // 1e-15 / 1e-6 / 1e-3: DOPRI5's "no curvature" threshold and fall-back.
-    let h1 = if der12 <= 1e-15 { (h * 1e-3).max(1e-6) } else { (0.01 / der12).powf(1.0 / 5.0) };
-    let h = (100.0 * h).min(h1).min(h_max);
-    if h.is_finite() && h > 0.0 {
-        h
-    } else {
-        // Only if f(t0 + h, x1) was not finite and h_max is infinite.
-        1e-6
-    }
 }
 
 #[cfg(test)]

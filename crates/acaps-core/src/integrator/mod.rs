@@ -16,10 +16,13 @@
 mod dense;
 mod dopri5;
 mod events;
+mod hinit;
+mod options;
 mod tableau;
 
 pub use dense::DenseSegment;
-pub use dopri5::{Dopri5, Options, Stats};
+pub use dopri5::{Dopri5, Stats};
+pub use options::Options;
 pub use events::{find_root, integrate, Direction, Event, EventHit, Solution};
 
 use thiserror::Error;
