@@ -34,7 +34,12 @@ fn exact(t: f64) -> [f64; 4] {
     }
     let b = (1.0 - E * E).sqrt();
     let ea_dot = 1.0 / (1.0 - E * ea.cos());
-    [ea.cos() - E, b * ea.sin(), -ea.sin() * ea_dot, b * ea.cos() * ea_dot]
+    [
+        ea.cos() - E,
+        b * ea.sin(),
+        -ea.sin() * ea_dot,
+        b * ea.cos() * ea_dot,
+    ]
 }
 
 fn x0() -> [f64; 4] {
@@ -48,11 +53,17 @@ fn energy(s: &[f64; 4]) -> f64 {
 /// Relative errors of position and velocity against a reference state.
 fn rel_err(s: &[f64; 4], r: &[f64; 4]) -> (f64, f64) {
     let n = |a: f64, b: f64| (a * a + b * b).sqrt();
-    (n(s[0] - r[0], s[1] - r[1]) / n(r[0], r[1]), n(s[2] - r[2], s[3] - r[3]) / n(r[2], r[3]))
+    (
+        n(s[0] - r[0], s[1] - r[1]) / n(r[0], r[1]),
+        n(s[2] - r[2], s[3] - r[3]) / n(r[2], r[3]),
+    )
 }
 
 fn opts(tol: f64) -> Options<4> {
-    Options { max_steps: 10_000_000, ..Options::uniform(tol, tol) }
+    Options {
+        max_steps: 10_000_000,
+        ..Options::uniform(tol, tol)
+    }
 }
 
 fn run(t0: f64, x: [f64; 4], t_end: f64, o: Options<4>) -> Dopri5<4> {
@@ -86,7 +97,10 @@ fn kepler_error_is_proportional_to_tolerance() {
         errs.push(ep.max(ev));
     }
     let k = slope(&tols, &errs);
-    println!("Kepler 1 rev: errors {:?}; slope {k:.3}", errs.iter().map(|e| format!("{e:.2e}")).collect::<Vec<_>>());
+    println!(
+        "Kepler 1 rev: errors {:?}; slope {k:.3}",
+        errs.iter().map(|e| format!("{e:.2e}")).collect::<Vec<_>>()
+    );
     assert!((0.8..=1.2).contains(&k), "slope {k}");
 }
 
@@ -99,7 +113,10 @@ fn kepler_error_is_proportional_to_tolerance() {
 fn kepler_ten_revolutions_close() {
     let s = run(0.0, x0(), 10.0 * PERIOD, opts(1e-13));
     let (ep, ev) = rel_err(s.x(), &x0());
-    println!("Kepler 10 rev at 1e-13: position {ep:.3e}, velocity {ev:.3e} relative; {:?}", s.stats());
+    println!(
+        "Kepler 10 rev at 1e-13: position {ep:.3e}, velocity {ev:.3e} relative; {:?}",
+        s.stats()
+    );
     assert!(ep <= 1e-9 && ev <= 1e-9);
 }
 
@@ -114,7 +131,9 @@ fn kepler_forward_backward_returns() {
     assert_eq!(back.t(), 0.0);
     assert!(back.step_size() < 0.0);
     let (ep, ev) = rel_err(back.x(), &x0());
-    println!("Kepler 10 rev forward + backward at 1e-12: position {ep:.3e}, velocity {ev:.3e} relative");
+    println!(
+        "Kepler 10 rev forward + backward at 1e-12: position {ep:.3e}, velocity {ev:.3e} relative"
+    );
     assert!(ep <= 2e-8 && ev <= 2e-8);
 }
 
@@ -133,7 +152,10 @@ fn kepler_energy_drift_over_100_revolutions() {
         let s = run(0.0, x0(), 100.0 * PERIOD, opts(tol));
         let drift = ((energy(s.x()) - e0) / e0).abs();
         let n = s.stats().steps_accepted;
-        println!("Kepler 100 rev at tol {tol:e}: |ΔE/E| = {drift:.3e} over {n} steps ({:?})", s.stats());
+        println!(
+            "Kepler 100 rev at tol {tol:e}: |ΔE/E| = {drift:.3e} over {n} steps ({:?})",
+            s.stats()
+        );
         assert!(drift <= 10.0 * n as f64 * tol, "drift {drift}");
         drifts.push(drift);
     }
@@ -151,19 +173,63 @@ fn kepler_energy_drift_over_100_revolutions() {
 fn kepler_apsis_events() {
     let rv = |_t: f64, s: &[f64; 4]| s[0] * s[2] + s[1] * s[3];
     let events = [
-        Event { g: Box::new(rv), direction: Direction::Rising, terminal: false },
-        Event { g: Box::new(rv), direction: Direction::Falling, terminal: false },
-        Event { g: Box::new(rv), direction: Direction::Both, terminal: false },
-        Event { g: Box::new(|t, s: &[f64; 4]| if t > 2.5 * PI { rv(t, s) } else { 1.0 }), direction: Direction::Falling, terminal: true },
+        Event {
+            g: Box::new(rv),
+            direction: Direction::Rising,
+            terminal: false,
+        },
+        Event {
+            g: Box::new(rv),
+            direction: Direction::Falling,
+            terminal: false,
+        },
+        Event {
+            g: Box::new(rv),
+            direction: Direction::Both,
+            terminal: false,
+        },
+        Event {
+            g: Box::new(|t, s: &[f64; 4]| if t > 2.5 * PI { rv(t, s) } else { 1.0 }),
+            direction: Direction::Falling,
+            terminal: true,
+        },
     ];
-    let sol = integrate(&mut Kepler, 0.0, x0(), 10.0 * PERIOD, &[0.0, PI, 20.0], &events, opts(1e-13)).unwrap();
-    let times = |k: usize| sol.events.iter().filter(|h| h.index == k).map(|h| h.t).collect::<Vec<_>>();
+    let sol = integrate(
+        &mut Kepler,
+        0.0,
+        x0(),
+        10.0 * PERIOD,
+        &[0.0, PI, 20.0],
+        &events,
+        opts(1e-13),
+    )
+    .unwrap();
+    let times = |k: usize| {
+        sol.events
+            .iter()
+            .filter(|h| h.index == k)
+            .map(|h| h.t)
+            .collect::<Vec<_>>()
+    };
     // Stopped by the terminal event at the second apoapsis, 3π.
     let (rise, fall, both) = (times(0), times(1), times(2));
-    println!("apsis events: rising {rise:?}, falling {fall:?}, both {both:?}, t_final {}", sol.t_final);
-    assert_eq!((rise.len(), fall.len(), both.len(), times(3).len()), (1, 2, 3, 1));
+    println!(
+        "apsis events: rising {rise:?}, falling {fall:?}, both {both:?}, t_final {}",
+        sol.t_final
+    );
+    assert_eq!(
+        (rise.len(), fall.len(), both.len(), times(3).len()),
+        (1, 2, 3, 1)
+    );
     let mut worst: f64 = 0.0;
-    for (got, want) in [(rise[0], 2.0 * PI), (fall[0], PI), (fall[1], 3.0 * PI), (both[0], PI), (both[1], 2.0 * PI), (both[2], 3.0 * PI)] {
+    for (got, want) in [
+        (rise[0], 2.0 * PI),
+        (fall[0], PI),
+        (fall[1], 3.0 * PI),
+        (both[0], PI),
+        (both[1], 2.0 * PI),
+        (both[2], 3.0 * PI),
+    ] {
         worst = worst.max((got - want).abs());
     }
     println!("apsis event time error: {worst:.3e}");
@@ -230,7 +296,11 @@ fn kepler_dense_output_is_fourth_order() {
     let hs = [0.2, 0.1, 0.05, 0.025];
     let mut errs = Vec::new();
     for &h in &hs {
-        let o = Options { initial_step: Some(h), max_step: h, ..Options::uniform(1e3, 1e3) };
+        let o = Options {
+            initial_step: Some(h),
+            max_step: h,
+            ..Options::uniform(1e3, 1e3)
+        };
         let mut s = Dopri5::new(&mut Kepler, 0.0, x0(), h, o).unwrap();
         s.step(&mut Kepler, h).unwrap();
         assert_eq!(s.t(), h);
@@ -239,7 +309,10 @@ fn kepler_dense_output_is_fourth_order() {
         errs.push((0..4).map(|i| (mid[i] - ex[i]).abs()).fold(0.0, f64::max));
     }
     let k = slope(&hs, &errs);
-    println!("dense output local errors {:?}; slope {k:.3}", errs.iter().map(|e| format!("{e:.2e}")).collect::<Vec<_>>());
+    println!(
+        "dense output local errors {:?}; slope {k:.3}",
+        errs.iter().map(|e| format!("{e:.2e}")).collect::<Vec<_>>()
+    );
     assert!((4.5..=5.5).contains(&k), "slope {k}");
 }
 
@@ -248,12 +321,21 @@ fn kepler_dense_output_is_fourth_order() {
 fn kepler_stats_accounting() {
     let s = run(0.0, x0(), 3.0 * PERIOD, opts(1e-9));
     let st = s.stats();
-    assert_eq!(st.rhs_evaluations, 6 * (st.steps_accepted + st.steps_rejected) + 2);
-    let o = Options { initial_step: Some(1.0), ..opts(1e-9) };
+    assert_eq!(
+        st.rhs_evaluations,
+        6 * (st.steps_accepted + st.steps_rejected) + 2
+    );
+    let o = Options {
+        initial_step: Some(1.0),
+        ..opts(1e-9)
+    };
     let mut s = run(0.0, x0(), PERIOD, o);
     let st = s.stats();
     assert!(st.steps_rejected >= 1, "{st:?}");
-    assert_eq!(st.rhs_evaluations, 6 * (st.steps_accepted + st.steps_rejected) + 1);
+    assert_eq!(
+        st.rhs_evaluations,
+        6 * (st.steps_accepted + st.steps_rejected) + 1
+    );
     let x = *s.x();
     s.restart(&mut Kepler, PERIOD, x).unwrap();
     assert_eq!(s.stats().rhs_evaluations, st.rhs_evaluations + 1);

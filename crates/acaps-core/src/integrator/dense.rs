@@ -47,7 +47,12 @@ impl<const N: usize> DenseSegment<N> {
     /// after a restart): evaluates to `x` everywhere.
     #[inline]
     pub(super) fn point(t: f64, x: [f64; N]) -> Self {
-        Self { t_start: t, t_end: t, h: 0.0, r: [x, [0.0; N], [0.0; N], [0.0; N], [0.0; N]] }
+        Self {
+            t_start: t,
+            t_end: t,
+            h: 0.0,
+            r: [x, [0.0; N], [0.0; N], [0.0; N], [0.0; N]],
+        }
     }
 
     /// Builds the coefficients of an accepted step from `x_old` at `t_start`
@@ -76,9 +81,15 @@ impl<const N: usize> DenseSegment<N> {
             r[1][i] = diff;
             r[2][i] = bspl;
             r[3][i] = diff - h * k7[i] - bspl;
-            r[4][i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+            r[4][i] =
+                h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
         }
-        Self { t_start, t_end, h: t_end - t_start, r }
+        Self {
+            t_start,
+            t_end,
+            h: t_end - t_start,
+            r,
+        }
     }
 
     /// The state at `t_start` (r0).

@@ -10,8 +10,8 @@
 //! [`Dopri5::restart`] makes 1. Hence
 //! `rhs_evaluations = 6·(accepted + rejected) + 1 + [hinit] + restarts`.
 
-use super::tableau::*;
 use super::hinit::hinit;
+use super::tableau::*;
 use super::{DenseSegment, IntegratorError, OdeSystem, Options};
 
 /// Safety factor on the optimal step size (DOPRI5's `SAFE` = 0.9, HNW I
@@ -131,7 +131,11 @@ impl<const N: usize> Dopri5<N> {
         options.validate()?;
         for (field, value) in [("t0", t0), ("t_end", t_end)] {
             if !value.is_finite() {
-                return Err(IntegratorError::InvalidOption { field, value, allowed: "must be finite" });
+                return Err(IntegratorError::InvalidOption {
+                    field,
+                    value,
+                    allowed: "must be finite",
+                });
             }
         }
         if let Some(component) = first_non_finite(&x0) {
@@ -147,7 +151,11 @@ impl<const N: usize> Dopri5<N> {
         }
         // Bound on the first step: max_step and the span (if any).
         let span = (t_end - t0).abs();
-        let h_max = if span > 0.0 { options.max_step.min(span) } else { options.max_step };
+        let h_max = if span > 0.0 {
+            options.max_step.min(span)
+        } else {
+            options.max_step
+        };
         let h_abs = match options.initial_step {
             Some(h) => h.abs().min(h_max),
             None => {
@@ -212,7 +220,11 @@ impl<const N: usize> Dopri5<N> {
     /// assert!((solver.dense(t_mid)[0] - (-t_mid).exp()).abs() < 1e-8);
     /// # Ok::<(), acaps_core::integrator::IntegratorError>(())
     /// ```
-    pub fn step<S: OdeSystem<N>>(&mut self, system: &mut S, t_stop: f64) -> Result<(), IntegratorError> {
+    pub fn step<S: OdeSystem<N>>(
+        &mut self,
+        system: &mut S,
+        t_stop: f64,
+    ) -> Result<(), IntegratorError> {
         if !t_stop.is_finite() || (t_stop - self.t) * self.dir < 0.0 {
             return Err(IntegratorError::InvalidOption {
                 field: "t_stop",
@@ -227,18 +239,33 @@ impl<const N: usize> Dopri5<N> {
         loop {
             let attempts = self.stats.steps_accepted + self.stats.steps_rejected;
             if attempts >= self.options.max_steps {
-                return Err(IntegratorError::TooManySteps { t: self.t, max_steps: self.options.max_steps });
+                return Err(IntegratorError::TooManySteps {
+                    t: self.t,
+                    max_steps: self.options.max_steps,
+                });
             }
             let remaining = (t_stop - self.t).abs();
             let clipped = self.h_abs * STRETCH >= remaining;
-            if !clipped && (self.h_abs < UNDERFLOW_ULPS * f64::EPSILON * self.t.abs() || self.h_abs < f64::MIN_POSITIVE)
+            if !clipped
+                && (self.h_abs < UNDERFLOW_ULPS * f64::EPSILON * self.t.abs()
+                    || self.h_abs < f64::MIN_POSITIVE)
             {
                 return Err(match non_finite {
-                    Some(component) => IntegratorError::NonFiniteState { t: self.t, component },
-                    None => IntegratorError::StepSizeUnderflow { t: self.t, h: self.dir * self.h_abs },
+                    Some(component) => IntegratorError::NonFiniteState {
+                        t: self.t,
+                        component,
+                    },
+                    None => IntegratorError::StepSizeUnderflow {
+                        t: self.t,
+                        h: self.dir * self.h_abs,
+                    },
                 });
             }
-            let (t_new, h) = if clipped { (t_stop, t_stop - self.t) } else { (self.t + self.dir * self.h_abs, self.dir * self.h_abs) };
+            let (t_new, h) = if clipped {
+                (t_stop, t_stop - self.t)
+            } else {
+                (self.t + self.dir * self.h_abs, self.dir * self.h_abs)
+            };
             match self.attempt(system, t_new, h, clipped) {
                 Attempt::Accepted => return Ok(()),
                 Attempt::Rejected => {}
@@ -256,7 +283,13 @@ impl<const N: usize> Dopri5<N> {
     /// sliver has err ≈ 0 and would cap the next step at 10·1e-15), so the
     /// proposal is the larger of the usual one and
     /// min(pre-clip proposal, the uncapped PI optimum of this step).
-    fn attempt<S: OdeSystem<N>>(&mut self, system: &mut S, t_new: f64, h: f64, clipped: bool) -> Attempt {
+    fn attempt<S: OdeSystem<N>>(
+        &mut self,
+        system: &mut S,
+        t_new: f64,
+        h: f64,
+        clipped: bool,
+    ) -> Attempt {
         let (t, x, k1) = (self.t, self.x, self.dx);
         let mut y = [0.0; N];
         let mut k2 = [0.0; N];
@@ -295,7 +328,8 @@ impl<const N: usize> Dopri5<N> {
         // Error norm (HNW I eq. (4.11)): RMS of err_i / sc_i.
         let mut sum = 0.0;
         for i in 0..N {
-            let e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+            let e =
+                h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
             let sc = self.options.atol[i] + self.options.rtol[i] * x[i].abs().max(x_new[i].abs());
             sum += (e / sc) * (e / sc);
         }
@@ -303,7 +337,9 @@ impl<const N: usize> Dopri5<N> {
 
         if !err.is_finite() {
             // NaN or ∞ in a stage: shrink hard and retry.
-            let component = first_non_finite(&x_new).or_else(|| first_non_finite(&k7)).unwrap_or(0);
+            let component = first_non_finite(&x_new)
+                .or_else(|| first_non_finite(&k7))
+                .unwrap_or(0);
             self.stats.steps_rejected += 1;
             self.rejected_last = true;
             self.h_abs = h.abs() * NONFINITE_SHRINK;
@@ -326,7 +362,8 @@ impl<const N: usize> Dopri5<N> {
             }
             self.ln_err_old = ln_err.max(ERR_OLD_MIN.ln());
             self.rejected_last = false;
-            self.segment = DenseSegment::from_step(t, t_new, h, &x, &x_new, &k1, &k3, &k4, &k5, &k6, &k7);
+            self.segment =
+                DenseSegment::from_step(t, t_new, h, &x, &x_new, &k1, &k3, &k4, &k5, &k6, &k7);
             self.t = t_new;
             self.x = x_new;
             self.dx = k7;
@@ -352,9 +389,18 @@ impl<const N: usize> Dopri5<N> {
     /// one); the direction is unchanged. Errors: non-finite `t`
     /// ([`IntegratorError::InvalidOption`]), non-finite `x` or f(t, x)
     /// ([`IntegratorError::NonFiniteState`]); the solver is unchanged then.
-    pub fn restart<S: OdeSystem<N>>(&mut self, system: &mut S, t: f64, x: [f64; N]) -> Result<(), IntegratorError> {
+    pub fn restart<S: OdeSystem<N>>(
+        &mut self,
+        system: &mut S,
+        t: f64,
+        x: [f64; N],
+    ) -> Result<(), IntegratorError> {
         if !t.is_finite() {
-            return Err(IntegratorError::InvalidOption { field: "t", value: t, allowed: "must be finite" });
+            return Err(IntegratorError::InvalidOption {
+                field: "t",
+                value: t,
+                allowed: "must be finite",
+            });
         }
         if let Some(component) = first_non_finite(&x) {
             return Err(IntegratorError::NonFiniteState { t, component });

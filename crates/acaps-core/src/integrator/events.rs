@@ -271,7 +271,8 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
         let state_at = |tq: f64| if tq == t { x } else { segment.eval(tq) };
 
         hits.clear();
-        let t_tol = EVENT_T_TOL_ULPS * f64::EPSILON * t_prev.abs().max(t.abs()).max((t - t_prev).abs());
+        let t_tol =
+            EVENT_T_TOL_ULPS * f64::EPSILON * t_prev.abs().max(t.abs()).max((t - t_prev).abs());
         for (k, ev) in events.iter().enumerate() {
             g_curr[k] = (ev.g)(t, &x);
             if ev.direction.crossed(g_prev[k], g_curr[k]) {
@@ -279,10 +280,18 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
             }
         }
         // Time order along the integration, then event index.
-        hits.sort_by(|p, q| ((p.0 - t_prev) * dir).total_cmp(&((q.0 - t_prev) * dir)).then(p.1.cmp(&q.1)));
+        hits.sort_by(|p, q| {
+            ((p.0 - t_prev) * dir)
+                .total_cmp(&((q.0 - t_prev) * dir))
+                .then(p.1.cmp(&q.1))
+        });
         let mut terminal_at = None;
         for &(th, k) in &hits {
-            sol.events.push(EventHit { index: k, t: th, x: state_at(th) });
+            sol.events.push(EventHit {
+                index: k,
+                t: th,
+                x: state_at(th),
+            });
             if events[k].terminal {
                 terminal_at = Some(th);
                 break;
@@ -332,7 +341,10 @@ mod tests {
                 dx[0] = 1.0;
             }
         }
-        let opts = Options { initial_step: Some(1.0), ..Options::uniform(1e-6, 1e-6) };
+        let opts = Options {
+            initial_step: Some(1.0),
+            ..Options::uniform(1e-6, 1e-6)
+        };
         let mut s = Dopri5::new(&mut Unit, 0.0, [0.0], 1.0, opts).unwrap();
         s.step(&mut Unit, 1.0).unwrap();
         assert_eq!(s.t(), 1.0);
@@ -353,12 +365,18 @@ mod tests {
     #[test]
     fn direction_filters() {
         use Direction::*;
-        assert!(Rising.crossed(-1.0, 1.0) && Rising.crossed(-1.0, 0.0) && !Rising.crossed(1.0, -1.0));
-        assert!(Falling.crossed(1.0, -1.0) && Falling.crossed(1.0, 0.0) && !Falling.crossed(-1.0, 1.0));
+        assert!(
+            Rising.crossed(-1.0, 1.0) && Rising.crossed(-1.0, 0.0) && !Rising.crossed(1.0, -1.0)
+        );
+        assert!(
+            Falling.crossed(1.0, -1.0) && Falling.crossed(1.0, 0.0) && !Falling.crossed(-1.0, 1.0)
+        );
         assert!(Both.crossed(1.0, -1.0) && Both.crossed(-1.0, 1.0));
         // A zero at the earlier end never counts (g(t0) = 0, or a zero
         // already recorded at the previous step end).
-        assert!(!Rising.crossed(0.0, 1.0) && !Falling.crossed(0.0, -1.0) && !Both.crossed(0.0, 1.0));
+        assert!(
+            !Rising.crossed(0.0, 1.0) && !Falling.crossed(0.0, -1.0) && !Both.crossed(0.0, 1.0)
+        );
     }
 
     /// Reference: cos t falls through zero at π/2 and rises at 3π/2.
@@ -368,18 +386,33 @@ mod tests {
     fn oscillator_events_and_terminal_stop() {
         let opts = Options::uniform(1e-12, 1e-12);
         let events = [
-            Event { g: Box::new(|_t, x: &[f64; 2]| x[0]), direction: Direction::Falling, terminal: false },
-            Event { g: Box::new(|_t, x: &[f64; 2]| x[0]), direction: Direction::Rising, terminal: true },
+            Event {
+                g: Box::new(|_t, x: &[f64; 2]| x[0]),
+                direction: Direction::Falling,
+                terminal: false,
+            },
+            Event {
+                g: Box::new(|_t, x: &[f64; 2]| x[0]),
+                direction: Direction::Rising,
+                terminal: true,
+            },
         ];
         let outs = [0.0, 1.0, 4.0, 5.0, 6.0];
         let sol = integrate(&mut Oscillator, 0.0, [1.0, 0.0], 10.0, &outs, &events, opts).unwrap();
         let pi = std::f64::consts::PI;
         assert_eq!(sol.events.len(), 2);
         assert_eq!(sol.events[0].index, 0);
-        assert!((sol.events[0].t - pi / 2.0).abs() < 1e-10, "{:?}", sol.events[0]);
+        assert!(
+            (sol.events[0].t - pi / 2.0).abs() < 1e-10,
+            "{:?}",
+            sol.events[0]
+        );
         assert_eq!(sol.events[1].index, 1);
         let err = (sol.events[1].t - 1.5 * pi).abs();
-        println!("oscillator event errors: {:.2e} {err:.2e}", (sol.events[0].t - pi / 2.0).abs());
+        println!(
+            "oscillator event errors: {:.2e} {err:.2e}",
+            (sol.events[0].t - pi / 2.0).abs()
+        );
         assert!(err < 1e-10);
         assert_eq!(sol.t_final, sol.events[1].t);
         assert!(sol.x_final[0].abs() < 1e-10 && (sol.x_final[1] - 1.0).abs() < 1e-10);
@@ -396,15 +429,43 @@ mod tests {
     #[test]
     fn zero_at_t0_does_not_fire_and_backward_direction() {
         let opts = Options::uniform(1e-12, 1e-12);
-        let ev = || [Event { g: Box::new(|_t, x: &[f64; 2]| x[1]), direction: Direction::Both, terminal: false }];
+        let ev = || {
+            [Event {
+                g: Box::new(|_t, x: &[f64; 2]| x[1]),
+                direction: Direction::Both,
+                terminal: false,
+            }]
+        };
         let pi = std::f64::consts::PI;
-        let sol = integrate(&mut Oscillator, 0.0, [1.0, 0.0], 4.0, &[], &ev(), opts.clone()).unwrap();
+        let sol = integrate(
+            &mut Oscillator,
+            0.0,
+            [1.0, 0.0],
+            4.0,
+            &[],
+            &ev(),
+            opts.clone(),
+        )
+        .unwrap();
         assert_eq!(sol.events.len(), 1);
         assert!((sol.events[0].t - pi).abs() < 1e-10);
         assert_eq!(sol.t_final, 4.0);
 
-        let falling = [Event { g: Box::new(|_t, x: &[f64; 2]| x[1]), direction: Direction::Falling, terminal: false }];
-        let sol = integrate(&mut Oscillator, 0.0, [1.0, 0.0], -2.0 * pi - 0.5, &[-1.0, -2.0], &falling, opts).unwrap();
+        let falling = [Event {
+            g: Box::new(|_t, x: &[f64; 2]| x[1]),
+            direction: Direction::Falling,
+            terminal: false,
+        }];
+        let sol = integrate(
+            &mut Oscillator,
+            0.0,
+            [1.0, 0.0],
+            -2.0 * pi - 0.5,
+            &[-1.0, -2.0],
+            &falling,
+            opts,
+        )
+        .unwrap();
         assert_eq!(sol.events.len(), 1);
         assert!((sol.events[0].t + pi).abs() < 1e-10, "{:?}", sol.events);
         assert!((sol.x[1][0] - (-2f64).cos()).abs() < 1e-10);
@@ -414,8 +475,25 @@ mod tests {
     fn output_times_are_validated() {
         let opts = Options::uniform(1e-8, 1e-8);
         for outs in [&[0.5, 0.2][..], &[1.5], &[-0.1]] {
-            let r = integrate(&mut Oscillator, 0.0, [1.0, 0.0], 1.0, outs, &[], opts.clone());
-            assert!(matches!(r, Err(IntegratorError::InvalidOption { field: "output_times", .. })), "{outs:?}");
+            let r = integrate(
+                &mut Oscillator,
+                0.0,
+                [1.0, 0.0],
+                1.0,
+                outs,
+                &[],
+                opts.clone(),
+            );
+            assert!(
+                matches!(
+                    r,
+                    Err(IntegratorError::InvalidOption {
+                        field: "output_times",
+                        ..
+                    })
+                ),
+                "{outs:?}"
+            );
         }
         let sol = integrate(&mut Oscillator, 0.0, [1.0, 0.0], 1.0, &[1.0], &[], opts).unwrap();
         assert_eq!((sol.t[0], sol.x[0]), (1.0, sol.x_final));

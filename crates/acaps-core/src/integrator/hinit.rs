@@ -24,7 +24,11 @@ pub(super) fn hinit<const N: usize, S: OdeSystem<N>>(
     }
     // 1e-10 / 1e-6: DOPRI5's thresholds below which ‖x0‖ or ‖f0‖ is "zero"
     // and its fall-back first guess.
-    let mut h = if dnf <= 1e-10 || dny <= 1e-10 { 1e-6 } else { (dny / dnf).sqrt() * 0.01 };
+    let mut h = if dnf <= 1e-10 || dny <= 1e-10 {
+        1e-6
+    } else {
+        (dny / dnf).sqrt() * 0.01
+    };
     h = h.min(h_max);
     let mut x1 = [0.0; N];
     for i in 0..N {
@@ -39,7 +43,11 @@ pub(super) fn hinit<const N: usize, S: OdeSystem<N>>(
     let der2 = der2.sqrt() / h;
     let der12 = der2.max(dnf.sqrt());
     // 1e-15 / 1e-6 / 1e-3: DOPRI5's "no curvature" threshold and fall-back.
-    let h1 = if der12 <= 1e-15 { (h * 1e-3).max(1e-6) } else { (0.01 / der12).powf(1.0 / 5.0) };
+    let h1 = if der12 <= 1e-15 {
+        (h * 1e-3).max(1e-6)
+    } else {
+        (0.01 / der12).powf(1.0 / 5.0)
+    };
     let h = (100.0 * h).min(h1).min(h_max);
     if h.is_finite() && h > 0.0 {
         h

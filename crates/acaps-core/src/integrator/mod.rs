@@ -22,8 +22,8 @@ mod tableau;
 
 pub use dense::DenseSegment;
 pub use dopri5::{Dopri5, Stats};
-pub use options::Options;
 pub use events::{find_root, integrate, Direction, Event, EventHit, Solution};
+pub use options::Options;
 
 use thiserror::Error;
 
@@ -48,5 +48,9 @@ pub enum IntegratorError {
     NonFiniteState { t: f64, component: usize },
     /// Invalid options (e.g. non-positive tolerance).
     #[error("invalid integrator option `{field}` = {value}: {allowed}")]
-    InvalidOption { field: &'static str, value: f64, allowed: &'static str },
+    InvalidOption {
+        field: &'static str,
+        value: f64,
+        allowed: &'static str,
+    },
 }

@@ -44,7 +44,11 @@ impl<const N: usize> Options<N> {
         const POSITIVE: &str = "must be finite and > 0";
         for (field, values) in [("rtol", &self.rtol), ("atol", &self.atol)] {
             if let Some(&value) = values.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
-                return Err(IntegratorError::InvalidOption { field, value, allowed: POSITIVE });
+                return Err(IntegratorError::InvalidOption {
+                    field,
+                    value,
+                    allowed: POSITIVE,
+                });
             }
         }
         if self.max_step.is_nan() || self.max_step <= 0.0 {
@@ -55,7 +59,11 @@ impl<const N: usize> Options<N> {
             });
         }
         if self.max_steps == 0 {
-            return Err(IntegratorError::InvalidOption { field: "max_steps", value: 0.0, allowed: "must be ≥ 1" });
+            return Err(IntegratorError::InvalidOption {
+                field: "max_steps",
+                value: 0.0,
+                allowed: "must be ≥ 1",
+            });
         }
         if let Some(h) = self.initial_step {
             if !(h.is_finite() && h != 0.0) {

@@ -71,10 +71,17 @@ fn fixed_step_error_is_fifth_order() {
     let errs: Vec<f64> = hs
         .iter()
         .map(|&h| {
-            let opts = Options { max_step: h, initial_step: Some(h), ..Options::uniform(1e3, 1e3) };
+            let opts = Options {
+                max_step: h,
+                initial_step: Some(h),
+                ..Options::uniform(1e3, 1e3)
+            };
             let s = run(&mut Decay, 0.0, [1.0], 2.0, opts).unwrap();
             let st = s.stats();
-            assert_eq!((st.steps_accepted, st.steps_rejected), ((2.0 / h).round() as usize, 0));
+            assert_eq!(
+                (st.steps_accepted, st.steps_rejected),
+                ((2.0 / h).round() as usize, 0)
+            );
             (s.x()[0] - (-2f64).exp()).abs()
         })
         .collect();
@@ -89,14 +96,23 @@ fn fixed_step_error_is_fifth_order() {
 fn stats_accounting() {
     let mut s = run(&mut BlowUp, 0.0, [1.0], 0.99, Options::uniform(1e-8, 1e-8)).unwrap();
     let st = s.stats();
-    assert_eq!(st.rhs_evaluations, 6 * (st.steps_accepted + st.steps_rejected) + 2);
+    assert_eq!(
+        st.rhs_evaluations,
+        6 * (st.steps_accepted + st.steps_rejected) + 2
+    );
     s.restart(&mut BlowUp, 0.99, [100.0]).unwrap();
     assert_eq!(s.stats().rhs_evaluations, st.rhs_evaluations + 1);
     // A far too large first step forces rejections.
-    let opts = Options { initial_step: Some(1.0), ..Options::uniform(1e-10, 1e-10) };
+    let opts = Options {
+        initial_step: Some(1.0),
+        ..Options::uniform(1e-10, 1e-10)
+    };
     let st = run(&mut Decay, 0.0, [1.0], 1.0, opts).unwrap().stats();
     assert!(st.steps_rejected > 0, "want a case with rejections: {st:?}");
-    assert_eq!(st.rhs_evaluations, 6 * (st.steps_accepted + st.steps_rejected) + 1);
+    assert_eq!(
+        st.rhs_evaluations,
+        6 * (st.steps_accepted + st.steps_rejected) + 1
+    );
 }
 
 /// Steps land exactly on t_stop in both directions; a call at t_stop
@@ -105,12 +121,15 @@ fn stats_accounting() {
 #[test]
 fn lands_on_t_stop_and_dense_ends_are_exact() {
     for (t_end, stops) in [(1.0, [0.3, 0.7, 1.0]), (-1.0, [-0.3, -0.7, -1.0])] {
-        let mut s = Dopri5::new(&mut Decay, 0.0, [1.0], t_end, Options::uniform(1e-9, 1e-9)).unwrap();
+        let mut s =
+            Dopri5::new(&mut Decay, 0.0, [1.0], t_end, Options::uniform(1e-9, 1e-9)).unwrap();
         for t_stop in stops {
             while s.t() != t_stop {
                 s.step(&mut Decay, t_stop).unwrap();
                 assert_eq!(s.dense(s.t_prev()), *s.x_prev());
-                assert!((s.dense(s.t())[0] - s.x()[0]).abs() <= 2.0 * f64::EPSILON * s.x()[0].abs());
+                assert!(
+                    (s.dense(s.t())[0] - s.x()[0]).abs() <= 2.0 * f64::EPSILON * s.x()[0].abs()
+                );
                 assert!((s.t() - t_stop) * t_end <= 0.0);
             }
             let before = (s.t_prev(), s.stats());
@@ -118,7 +137,13 @@ fn lands_on_t_stop_and_dense_ends_are_exact() {
             assert_eq!(before, (s.t_prev(), s.stats()));
         }
         assert!((s.x()[0] - (-t_end).exp()).abs() < 1e-8);
-        assert!(matches!(s.step(&mut Decay, 0.0), Err(IntegratorError::InvalidOption { field: "t_stop", .. })));
+        assert!(matches!(
+            s.step(&mut Decay, 0.0),
+            Err(IntegratorError::InvalidOption {
+                field: "t_stop",
+                ..
+            })
+        ));
     }
 }
 
@@ -132,7 +157,8 @@ fn blow_up_is_an_error_value() {
     let err = run(&mut BlowUp, 0.0, [1.0], 2.0, Options::uniform(1e-8, 1e-8)).unwrap_err();
     println!("blow-up: {err}");
     match err {
-        IntegratorError::StepSizeUnderflow { t, .. } | IntegratorError::NonFiniteState { t, .. } => {
+        IntegratorError::StepSizeUnderflow { t, .. }
+        | IntegratorError::NonFiniteState { t, .. } => {
             assert!((t - 1.0).abs() < 1e-6, "t = {t}");
         }
         other => panic!("unexpected {other:?}"),
@@ -141,22 +167,70 @@ fn blow_up_is_an_error_value() {
 
 #[test]
 fn too_many_steps() {
-    let opts = Options { max_steps: 5, ..Options::uniform(1e-12, 1e-12) };
+    let opts = Options {
+        max_steps: 5,
+        ..Options::uniform(1e-12, 1e-12)
+    };
     let err = run(&mut Decay, 0.0, [1.0], 100.0, opts).unwrap_err();
-    assert!(matches!(err, IntegratorError::TooManySteps { max_steps: 5, .. }), "{err:?}");
+    assert!(
+        matches!(err, IntegratorError::TooManySteps { max_steps: 5, .. }),
+        "{err:?}"
+    );
 }
 
 #[test]
 fn invalid_options_are_rejected() {
     let base = Options::<1>::uniform(1e-8, 1e-8);
     let cases = [
-        ("rtol", Options { rtol: [-1e-8], ..base.clone() }),
-        ("atol", Options { atol: [f64::NAN], ..base.clone() }),
-        ("atol", Options { atol: [0.0], ..base.clone() }),
-        ("max_step", Options { max_step: 0.0, ..base.clone() }),
-        ("max_step", Options { max_step: f64::NAN, ..base.clone() }),
-        ("max_steps", Options { max_steps: 0, ..base.clone() }),
-        ("initial_step", Options { initial_step: Some(0.0), ..base.clone() }),
+        (
+            "rtol",
+            Options {
+                rtol: [-1e-8],
+                ..base.clone()
+            },
+        ),
+        (
+            "atol",
+            Options {
+                atol: [f64::NAN],
+                ..base.clone()
+            },
+        ),
+        (
+            "atol",
+            Options {
+                atol: [0.0],
+                ..base.clone()
+            },
+        ),
+        (
+            "max_step",
+            Options {
+                max_step: 0.0,
+                ..base.clone()
+            },
+        ),
+        (
+            "max_step",
+            Options {
+                max_step: f64::NAN,
+                ..base.clone()
+            },
+        ),
+        (
+            "max_steps",
+            Options {
+                max_steps: 0,
+                ..base.clone()
+            },
+        ),
+        (
+            "initial_step",
+            Options {
+                initial_step: Some(0.0),
+                ..base.clone()
+            },
+        ),
     ];
     for (name, opts) in cases {
         match Dopri5::new(&mut Decay, 0.0, [1.0], 1.0, opts) {
