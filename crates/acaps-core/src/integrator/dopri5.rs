@@ -193,8 +193,8 @@ impl<const N: usize> Dopri5<N> {
     /// [`IntegratorError::InvalidOption`] (field `t_stop`).
     ///
     /// A trial that produces a non-finite state or derivative is rejected
-    /// and retried with a 5 times smaller step; if that goes on until the
-    /// step underflows, [`IntegratorError::NonFiniteState`] reports the
+    /// and retried with a 5 times smaller step; if the step underflows right
+    /// after such a trial, [`IntegratorError::NonFiniteState`] reports the
     /// offending component (else [`IntegratorError::StepSizeUnderflow`]).
     /// [`IntegratorError::TooManySteps`] once `max_steps` attempts were made.
     /// The solver is left at the last accepted step on error.
@@ -268,7 +268,7 @@ impl<const N: usize> Dopri5<N> {
             };
             match self.attempt(system, t_new, h, clipped) {
                 Attempt::Accepted => return Ok(()),
-                Attempt::Rejected => {}
+                Attempt::Rejected => non_finite = None,
                 Attempt::NonFinite(component) => non_finite = Some(component),
             }
         }
@@ -276,13 +276,13 @@ impl<const N: usize> Dopri5<N> {
 
     /// One trial step of size `h` ending at `t_new`; on acceptance updates
     /// the state, the dense output and the step proposal.
-    #[inline]
     ///
     /// `clipped`: the step was shortened (or stretched) to land on `t_stop`.
     /// Its error then says little about the step to take next (a 1e-15
     /// sliver has err ≈ 0 and would cap the next step at 10·1e-15), so the
     /// proposal is the larger of the usual one and
     /// min(pre-clip proposal, the uncapped PI optimum of this step).
+    #[inline]
     fn attempt<S: OdeSystem<N>>(
         &mut self,
         system: &mut S,

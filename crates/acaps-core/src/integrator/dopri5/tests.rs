@@ -243,3 +243,38 @@ fn invalid_options_are_rejected() {
         Err(IntegratorError::NonFiniteState { component: 0, .. })
     ));
 }
+
+/// A right-hand side that is NaN beyond t = 0.5 (e.g. a model evaluated
+/// outside its domain): trials across 0.5 are rejected and shrunk until the
+/// step underflows at t = 0.5⁻, reported as NonFiniteState of component 1
+/// (component 0 stays finite), not a panic and not a NaN state.
+#[test]
+fn non_finite_rhs_is_reported_with_its_component() {
+    struct Cliff;
+    impl OdeSystem<2> for Cliff {
+        fn rhs(&mut self, t: f64, _x: &[f64; 2], dx: &mut [f64; 2]) {
+            *dx = [1.0, if t > 0.5 { f64::NAN } else { 1.0 }];
+        }
+    }
+    let mut s = Dopri5::new(
+        &mut Cliff,
+        0.0,
+        [0.0, 0.0],
+        1.0,
+        Options::uniform(1e-8, 1e-8),
+    )
+    .unwrap();
+    let err = loop {
+        if let Err(e) = s.step(&mut Cliff, 1.0) {
+            break e;
+        }
+    };
+    match err {
+        IntegratorError::NonFiniteState { t, component } => {
+            assert_eq!(component, 1);
+            assert!((t - 0.5).abs() < 1e-12 && t <= 0.5, "t = {t}");
+        }
+        other => panic!("unexpected {other:?}"),
+    }
+    assert!(s.x().iter().all(|v| v.is_finite()));
+}
