@@ -10,8 +10,9 @@
 //! [`Dopri5::restart`] makes 1. Hence
 //! `rhs_evaluations = 6·(accepted + rejected) + 1 + [hinit] + restarts`.
 
+use super::hinit::hinit;
 use super::tableau::*;
-use super::{DenseSegment, IntegratorError, OdeSystem};
+use super::{DenseSegment, IntegratorError, OdeSystem, Options};
 
 /// Safety factor on the optimal step size (DOPRI5's `SAFE` = 0.9, HNW I
 /// eq. (4.13)): aim slightly below the step that would give err = 1.
@@ -37,74 +38,6 @@ const UNDERFLOW_ULPS: f64 = 10.0;
 /// Shrink factor after a step whose trial produced a non-finite state or
 /// derivative (the smallest allowed ratio, [`FAC_MIN`]).
 const NONFINITE_SHRINK: f64 = FAC_MIN;
-
-/// Integrator options. Tolerances are per component: the error of
-/// component i is measured against `atol[i] + rtol[i] * max(|x_old|, |x_new|)`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Options<const N: usize> {
-    pub rtol: [f64; N],
-    pub atol: [f64; N],
-    /// Largest allowed |h| (default: infinity).
-    pub max_step: f64,
-    /// Largest number of steps (accepted + rejected) before giving up.
-    pub max_steps: usize,
-    /// Initial step; `None` selects it by Hairer's algorithm.
-    pub initial_step: Option<f64>,
-}
-
-/// Default `max_steps` (as DOPRI5's `NMAX` default).
-const DEFAULT_MAX_STEPS: usize = 100_000;
-
-impl<const N: usize> Options<N> {
-    /// The same `rtol` and `atol` for every component, `max_step` = ∞,
-    /// `max_steps` = 100 000, automatic initial step.
-    ///
-    /// ```
-    /// use acaps_core::integrator::Options;
-    /// let options = Options::<4>::uniform(1e-10, 1e-12);
-    /// assert_eq!(options.rtol, [1e-10; 4]);
-    /// assert_eq!(options.max_steps, 100_000);
-    /// ```
-    pub fn uniform(rtol: f64, atol: f64) -> Self {
-        Self {
-            rtol: [rtol; N],
-            atol: [atol; N],
-            max_step: f64::INFINITY,
-            max_steps: DEFAULT_MAX_STEPS,
-            initial_step: None,
-        }
-    }
-
-    /// Checks every option; the first invalid one is reported.
-    fn validate(&self) -> Result<(), IntegratorError> {
-        const POSITIVE: &str = "must be finite and > 0";
-        for (field, values) in [("rtol", &self.rtol), ("atol", &self.atol)] {
-            if let Some(&value) = values.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
-                return Err(IntegratorError::InvalidOption { field, value, allowed: POSITIVE });
-            }
-        }
-        if self.max_step.is_nan() || self.max_step <= 0.0 {
-            return Err(IntegratorError::InvalidOption {
-                field: "max_step",
-                value: self.max_step,
-                allowed: "must be > 0 (may be infinite)",
-            });
-        }
-        if self.max_steps == 0 {
-            return Err(IntegratorError::InvalidOption { field: "max_steps", value: 0.0, allowed: "must be ≥ 1" });
-        }
-        if let Some(h) = self.initial_step {
-            if !(h.is_finite() && h != 0.0) {
-                return Err(IntegratorError::InvalidOption {
-                    field: "initial_step",
-                    value: h,
-                    allowed: "must be finite and non-zero (its sign is ignored)",
-                });
-            }
-        }
-        Ok(())
-    }
-}
 
 /// Work counters.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -147,8 +80,10 @@ pub struct Dopri5<const N: usize> {
     /// +1 or −1: the integration direction (sign of t_end − t0; +1 if equal).
     dir: f64,
     options: Options<N>,
-    /// Previous accepted error norm, for the PI controller.
-    err_old: f64,
+    /// ln of the previous accepted error norm (≥ ln ERR_OLD_MIN), for the PI
+    /// controller (kept as a logarithm: one ln and one exp per step instead
+    /// of two `powf`).
+    ln_err_old: f64,
     /// The last attempt was rejected: the next accepted step may not grow.
     rejected_last: bool,
     stats: Stats,
@@ -196,7 +131,11 @@ impl<const N: usize> Dopri5<N> {
         options.validate()?;
         for (field, value) in [("t0", t0), ("t_end", t_end)] {
             if !value.is_finite() {
-                return Err(IntegratorError::InvalidOption { field, value, allowed: "must be finite" });
+                return Err(IntegratorError::InvalidOption {
+                    field,
+                    value,
+                    allowed: "must be finite",
+                });
             }
         }
         if let Some(component) = first_non_finite(&x0) {
@@ -212,7 +151,11 @@ impl<const N: usize> Dopri5<N> {
         }
         // Bound on the first step: max_step and the span (if any).
         let span = (t_end - t0).abs();
-        let h_max = if span > 0.0 { options.max_step.min(span) } else { options.max_step };
+        let h_max = if span > 0.0 {
+            options.max_step.min(span)
+        } else {
+            options.max_step
+        };
         let h_abs = match options.initial_step {
             Some(h) => h.abs().min(h_max),
             None => {
@@ -228,7 +171,7 @@ impl<const N: usize> Dopri5<N> {
             h_abs,
             dir,
             options,
-            err_old: ERR_OLD_MIN,
+            ln_err_old: ERR_OLD_MIN.ln(),
             rejected_last: false,
             stats,
         })
@@ -250,8 +193,8 @@ impl<const N: usize> Dopri5<N> {
     /// [`IntegratorError::InvalidOption`] (field `t_stop`).
     ///
     /// A trial that produces a non-finite state or derivative is rejected
-    /// and retried with a 5 times smaller step; if that goes on until the
-    /// step underflows, [`IntegratorError::NonFiniteState`] reports the
+    /// and retried with a 5 times smaller step; if the step underflows right
+    /// after such a trial, [`IntegratorError::NonFiniteState`] reports the
     /// offending component (else [`IntegratorError::StepSizeUnderflow`]).
     /// [`IntegratorError::TooManySteps`] once `max_steps` attempts were made.
     /// The solver is left at the last accepted step on error.
@@ -277,7 +220,11 @@ impl<const N: usize> Dopri5<N> {
     /// assert!((solver.dense(t_mid)[0] - (-t_mid).exp()).abs() < 1e-8);
     /// # Ok::<(), acaps_core::integrator::IntegratorError>(())
     /// ```
-    pub fn step<S: OdeSystem<N>>(&mut self, system: &mut S, t_stop: f64) -> Result<(), IntegratorError> {
+    pub fn step<S: OdeSystem<N>>(
+        &mut self,
+        system: &mut S,
+        t_stop: f64,
+    ) -> Result<(), IntegratorError> {
         if !t_stop.is_finite() || (t_stop - self.t) * self.dir < 0.0 {
             return Err(IntegratorError::InvalidOption {
                 field: "t_stop",
@@ -292,21 +239,36 @@ impl<const N: usize> Dopri5<N> {
         loop {
             let attempts = self.stats.steps_accepted + self.stats.steps_rejected;
             if attempts >= self.options.max_steps {
-                return Err(IntegratorError::TooManySteps { t: self.t, max_steps: self.options.max_steps });
+                return Err(IntegratorError::TooManySteps {
+                    t: self.t,
+                    max_steps: self.options.max_steps,
+                });
             }
             let remaining = (t_stop - self.t).abs();
             let clipped = self.h_abs * STRETCH >= remaining;
-            if !clipped && (self.h_abs < UNDERFLOW_ULPS * f64::EPSILON * self.t.abs() || self.h_abs < f64::MIN_POSITIVE)
+            if !clipped
+                && (self.h_abs < UNDERFLOW_ULPS * f64::EPSILON * self.t.abs()
+                    || self.h_abs < f64::MIN_POSITIVE)
             {
                 return Err(match non_finite {
-                    Some(component) => IntegratorError::NonFiniteState { t: self.t, component },
-                    None => IntegratorError::StepSizeUnderflow { t: self.t, h: self.dir * self.h_abs },
+                    Some(component) => IntegratorError::NonFiniteState {
+                        t: self.t,
+                        component,
+                    },
+                    None => IntegratorError::StepSizeUnderflow {
+                        t: self.t,
+                        h: self.dir * self.h_abs,
+                    },
                 });
             }
-            let (t_new, h) = if clipped { (t_stop, t_stop - self.t) } else { (self.t + self.dir * self.h_abs, self.dir * self.h_abs) };
+            let (t_new, h) = if clipped {
+                (t_stop, t_stop - self.t)
+            } else {
+                (self.t + self.dir * self.h_abs, self.dir * self.h_abs)
+            };
             match self.attempt(system, t_new, h, clipped) {
                 Attempt::Accepted => return Ok(()),
-                Attempt::Rejected => {}
+                Attempt::Rejected => non_finite = None,
                 Attempt::NonFinite(component) => non_finite = Some(component),
             }
         }
@@ -314,14 +276,20 @@ impl<const N: usize> Dopri5<N> {
 
     /// One trial step of size `h` ending at `t_new`; on acceptance updates
     /// the state, the dense output and the step proposal.
-    #[inline]
     ///
     /// `clipped`: the step was shortened (or stretched) to land on `t_stop`.
     /// Its error then says little about the step to take next (a 1e-15
     /// sliver has err ≈ 0 and would cap the next step at 10·1e-15), so the
     /// proposal is the larger of the usual one and
     /// min(pre-clip proposal, the uncapped PI optimum of this step).
-    fn attempt<S: OdeSystem<N>>(&mut self, system: &mut S, t_new: f64, h: f64, clipped: bool) -> Attempt {
+    #[inline]
+    fn attempt<S: OdeSystem<N>>(
+        &mut self,
+        system: &mut S,
+        t_new: f64,
+        h: f64,
+        clipped: bool,
+    ) -> Attempt {
         let (t, x, k1) = (self.t, self.x, self.dx);
         let mut y = [0.0; N];
         let mut k2 = [0.0; N];
@@ -360,7 +328,8 @@ impl<const N: usize> Dopri5<N> {
         // Error norm (HNW I eq. (4.11)): RMS of err_i / sc_i.
         let mut sum = 0.0;
         for i in 0..N {
-            let e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+            let e =
+                h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
             let sc = self.options.atol[i] + self.options.rtol[i] * x[i].abs().max(x_new[i].abs());
             sum += (e / sc) * (e / sc);
         }
@@ -368,7 +337,9 @@ impl<const N: usize> Dopri5<N> {
 
         if !err.is_finite() {
             // NaN or ∞ in a stage: shrink hard and retry.
-            let component = first_non_finite(&x_new).or_else(|| first_non_finite(&k7)).unwrap_or(0);
+            let component = first_non_finite(&x_new)
+                .or_else(|| first_non_finite(&k7))
+                .unwrap_or(0);
             self.stats.steps_rejected += 1;
             self.rejected_last = true;
             self.h_abs = h.abs() * NONFINITE_SHRINK;
@@ -377,9 +348,10 @@ impl<const N: usize> Dopri5<N> {
 
         // Stabilised PI control (DOPRI5): fac = err^EXPO1 / err_old^β,
         // h_new = h · SAFETY / fac, with h_new/h in [FAC_MIN, FAC_MAX].
-        let fac11 = err.powf(EXPO1);
+        // ln 0 = −∞ gives fac = 0 (then bounded by FAC_MAX), as err^EXPO1 would.
+        let ln_err = err.ln();
         if err <= 1.0 {
-            let fac_pi = fac11 / self.err_old.powf(BETA) / SAFETY;
+            let fac_pi = (EXPO1 * ln_err - BETA * self.ln_err_old).exp() / SAFETY;
             let mut h_new = h.abs() / fac_pi.clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
             if clipped {
                 h_new = h_new.max(self.h_abs.min(h.abs() / fac_pi));
@@ -388,9 +360,10 @@ impl<const N: usize> Dopri5<N> {
             if self.rejected_last {
                 h_new = h_new.min(h.abs());
             }
-            self.err_old = err.max(ERR_OLD_MIN);
+            self.ln_err_old = ln_err.max(ERR_OLD_MIN.ln());
             self.rejected_last = false;
-            self.segment = DenseSegment::from_step(t, t_new, h, &x, &x_new, &k1, &k3, &k4, &k5, &k6, &k7);
+            self.segment =
+                DenseSegment::from_step(t, t_new, h, &x, &x_new, &k1, &k3, &k4, &k5, &k6, &k7);
             self.t = t_new;
             self.x = x_new;
             self.dx = k7;
@@ -399,6 +372,7 @@ impl<const N: usize> Dopri5<N> {
             Attempt::Accepted
         } else {
             // Rejected: the plain (non-PI) estimate, shrink by at most 1/FAC_MIN.
+            let fac11 = (EXPO1 * ln_err).exp();
             self.h_abs = h.abs() / (fac11 / SAFETY).min(1.0 / FAC_MIN);
             self.rejected_last = true;
             self.stats.steps_rejected += 1;
@@ -415,9 +389,18 @@ impl<const N: usize> Dopri5<N> {
     /// one); the direction is unchanged. Errors: non-finite `t`
     /// ([`IntegratorError::InvalidOption`]), non-finite `x` or f(t, x)
     /// ([`IntegratorError::NonFiniteState`]); the solver is unchanged then.
-    pub fn restart<S: OdeSystem<N>>(&mut self, system: &mut S, t: f64, x: [f64; N]) -> Result<(), IntegratorError> {
+    pub fn restart<S: OdeSystem<N>>(
+        &mut self,
+        system: &mut S,
+        t: f64,
+        x: [f64; N],
+    ) -> Result<(), IntegratorError> {
         if !t.is_finite() {
-            return Err(IntegratorError::InvalidOption { field: "t", value: t, allowed: "must be finite" });
+            return Err(IntegratorError::InvalidOption {
+                field: "t",
+                value: t,
+                allowed: "must be finite",
+            });
         }
         if let Some(component) = first_non_finite(&x) {
             return Err(IntegratorError::NonFiniteState { t, component });
@@ -498,53 +481,6 @@ enum Attempt {
     /// Rejected because a stage was not finite (first such component of the
     /// new state or derivative).
     NonFinite(usize),
-}
-
-/// Hairer's initial step (HNW I §II.4, "Starting step size"; DOPRI5's
-/// `HINIT`, order 5): h0 = 0.01·‖x0‖/‖f0‖, one explicit Euler step to
-/// estimate the second derivative, then h1 = (0.01/max(‖f'‖, ‖f0‖))^(1/5),
-/// h = min(100·h0, h1, h_max). Norms are scaled by atol + rtol·|x0| (not
-/// divided by N, as in DOPRI5). Makes one call of f.
-fn hinit<const N: usize, S: OdeSystem<N>>(
-    system: &mut S,
-    t0: f64,
-    x0: &[f64; N],
-    f0: &[f64; N],
-    dir: f64,
-    h_max: f64,
-    options: &Options<N>,
-) -> f64 {
-    let sk = |i: usize| options.atol[i] + options.rtol[i] * x0[i].abs();
-    let (mut dnf, mut dny) = (0.0, 0.0);
-    for i in 0..N {
-        dnf += (f0[i] / sk(i)).powi(2);
-        dny += (x0[i] / sk(i)).powi(2);
-    }
-    // 1e-10 / 1e-6: DOPRI5's thresholds below which ‖x0‖ or ‖f0‖ is "zero"
-    // and its fall-back first guess.
-    let mut h = if dnf <= 1e-10 || dny <= 1e-10 { 1e-6 } else { (dny / dnf).sqrt() * 0.01 };
-    h = h.min(h_max);
-    let mut x1 = [0.0; N];
-    for i in 0..N {
-        x1[i] = x0[i] + dir * h * f0[i];
-    }
-    let mut f1 = [0.0; N];
-    system.rhs(t0 + dir * h, &x1, &mut f1);
-    let mut der2 = 0.0;
-    for i in 0..N {
-        der2 += ((f1[i] - f0[i]) / sk(i)).powi(2);
-    }
-    let der2 = der2.sqrt() / h;
-    let der12 = der2.max(dnf.sqrt());
-    // 1e-15 / 1e-6 / 1e-3: DOPRI5's "no curvature" threshold and fall-back.
-    let h1 = if der12 <= 1e-15 { (h * 1e-3).max(1e-6) } else { (0.01 / der12).powf(1.0 / 5.0) };
-    let h = (100.0 * h).min(h1).min(h_max);
-    if h.is_finite() && h > 0.0 {
-        h
-    } else {
-        // Only if f(t0 + h, x1) was not finite and h_max is infinite.
-        1e-6
-    }
 }
 
 #[cfg(test)]
