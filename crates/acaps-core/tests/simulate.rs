@@ -120,7 +120,7 @@ fn periodic_bank_reversal_changes_the_path() {
     let m = mars2007();
     let up = simulate(&m).unwrap();
     let reversed = simulate_with_guidance(&m, &mut Reverse, &SimulateOptions::default()).unwrap();
-    let at = |t: &acaps_core::simulate::Trajectory, time: f64| t.samples.iter().find(|s| s.time_s == time).unwrap().clone();
+    let at = |t: &acaps_core::simulate::Trajectory, time: f64| *t.samples.iter().find(|s| s.time_s == time).unwrap();
     assert_eq!(at(&reversed, 99.0).bank_deg, 0.0);
     assert_eq!(at(&reversed, 101.0).bank_deg, 180.0);
     assert!(at(&reversed, 150.0).altitude_m < at(&up, 150.0).altitude_m);

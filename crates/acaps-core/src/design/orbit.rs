@@ -162,13 +162,13 @@ mod tests {
     /// i = 87.870°, Ω = 227.89°, ω = 53.38°, ν = 92.335°.
     #[test]
     fn vallado_example_2_5() {
-        let el = elements([6524.834, 6862.875, 6448.296], [4.901327, 5.533756, -1.976341], 398_600.4418);
+        let el = elements([6524.834, 6862.875, 6448.296], [4.901327, 5.533756, -1.976341], 398_600.441_8);
         assert_eq!(el.conic, ConicType::Elliptic);
         // Vallado prints 3 decimals (km) and 6 (e), angles to 0.01° or 0.001°;
         // his p carries the rounding of his intermediate values (ours differs
         // by 8 m in 11 068 km, 7e-7 relative, the precision of the 7-digit
         // velocity inputs), hence 1e-2 km on p.
-        assert!((el.semi_latus_rectum - 11_067.790).abs() < 1e-2, "p {}", el.semi_latus_rectum);
+        assert!((el.semi_latus_rectum - 11_067.79).abs() < 1e-2, "p {}", el.semi_latus_rectum);
         assert!((el.semi_major_axis - 36_127.343).abs() < 2e-2, "a {}", el.semi_major_axis);
         assert!((el.eccentricity - 0.832853).abs() < 1e-6);
         assert!((el.inclination.to_degrees() - 87.870).abs() < 1e-3);
