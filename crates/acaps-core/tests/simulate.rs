@@ -195,3 +195,47 @@ fn csv_has_a_header_of_unit_carrying_names_and_one_row_per_sample() {
     assert!(header.starts_with("time_s,altitude_m,latitude_deg,longitude_deg,speed_m_s,flight_path_angle_deg,heading_deg,mass_kg"));
     assert_eq!(lines.count(), t.samples.len());
 }
+
+/// Thrust along the velocity in vacuum without gravity obeys Tsiolkovsky:
+/// Δv = g₀ Isp ln(m₀/m), with m = m₀ − T t/(g₀ Isp) (MODEL.md §2: ṁ = −T/(g₀ Isp)).
+/// Gravity is made negligible as in the Allen–Eggers test (a planet 10⁵
+/// Earth radii wide with Earth's μ: 1e-9 m/s², so 1e-7 m/s over the burn);
+/// tolerance 1e-8 relative on Δv, 1e-12 on the mass (linear in t, integrated
+/// exactly by any Runge–Kutta method).
+#[test]
+fn thrust_obeys_the_rocket_equation() {
+    let text = "name = \"burn\"\n[planet]\nradius_m = 6.378e11\nmu_m3_s2 = 3.986e14\n\
+        [atmosphere]\nexponential = { density_kg_m3 = 0.0, reference_altitude_m = 0.0, scale_height_m = 7200.0 }\n\
+        [vehicle]\nmass_kg = 500.0\narea_m2 = 1.0\ncl = 0.0\ncd = 1.0\nnose_radius_m = 1.0\nisp_s = 300.0\n\
+        [heating]\ncoefficient = 1.7623e-4\ndensity_exponent = 0.5\nvelocity_exponent = 3.0\n\
+        [entry]\naltitude_m = 100e3\nlatitude_deg = 0.0\nlongitude_deg = 0.0\nspeed_m_s = 1000.0\nflight_path_angle_deg = 0.0\nheading_deg = 90.0\n\
+        [guidance]\nthrust_n = 1000.0\n\
+        [simulation]\nfidelity = 1\nduration_s = 100.0\ninterface_altitude_m = 200e3\noutput_step_s = 10.0\nrtol = 1e-12\n";
+    let m = Mission::from_toml_str(text, "burn", Path::new(".")).unwrap();
+    let t = simulate(&m).unwrap();
+    let g0_isp = 9.80665 * 300.0;
+    let mass = 500.0 - 1000.0 * 100.0 / g0_isp;
+    let f = &t.summary.final_state;
+    assert!((f.mass_kg - mass).abs() < 1e-12 * mass, "{} vs {mass}", f.mass_kg);
+    let dv = g0_isp * (500.0 / mass).ln();
+    assert!(((f.speed_m_s - 1000.0) - dv).abs() < 1e-8 * dv, "{} vs {dv}", f.speed_m_s - 1000.0);
+    assert_eq!(t.samples[5].thrust_n, 1000.0);
+    // Thrust is a non-gravitational acceleration: the g-load is T/(m g₀).
+    assert!((t.samples[0].g_load - 1000.0 / (500.0 * 9.80665)).abs() < 1e-12);
+}
+
+/// Zero speed is singular (MODEL.md §8): thrown straight up at 1 m/s in
+/// vacuum, the vehicle stops at the top and the run ends with that error.
+#[test]
+fn reaching_zero_speed_is_a_clear_error() {
+    let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/mars2007.toml")).unwrap();
+    let mut m = Mission::from_toml_str(&text, "up", Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions").as_path()).unwrap();
+    m.exponential.density_kg_m3 = 0.0;
+    m.set_fidelity(1).unwrap();
+    m.entry.altitude_m = 20e3;
+    m.entry.speed_m_s = 1.0;
+    m.entry.flight_path_angle_deg = 89.99;
+    let err = simulate(&m).unwrap_err();
+    assert!(matches!(err, SimulationError::Singular { .. }), "{err}");
+    assert!(err.to_string().contains("speed relative to the planet is zero"), "{err}");
+}
