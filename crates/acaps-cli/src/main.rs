@@ -59,6 +59,10 @@ pub struct SimulateArgs {
     /// header row of names carrying units; written atomically).
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
+    /// Target periapsis altitude of the apoapsis burn after exit, m
+    /// (default: the apoapsis altitude, i.e. circularise).
+    #[arg(long, value_name = "M")]
+    pub periapsis_altitude_m: Option<f64>,
     /// Print the results summary as JSON instead of text.
     #[arg(long)]
     pub json: bool,

@@ -4,14 +4,20 @@ use std::fmt::Write as _;
 
 use acaps_core::guidance::ScheduledGuidance;
 use acaps_core::mission::{GuidanceSpec, Mission};
-use acaps_core::simulate::{simulate, Summary, Trajectory};
+use acaps_core::simulate::{simulate_with_options, SimulateOptions, Summary, Trajectory};
 
 use crate::output::write_atomically;
 use crate::{Overrides, SimulateArgs};
 
 pub fn run(args: &SimulateArgs) -> Result<(), String> {
     let mission = load(&args.mission, &args.overrides)?;
-    let trajectory = simulate(&mission).map_err(|e| e.to_string())?;
+    if let Some(h) = args.periapsis_altitude_m {
+        if !h.is_finite() || h <= -mission.planet.radius_m {
+            return Err(format!("--periapsis-altitude-m = {h}: must be a finite altitude above the planet's centre (> {} m)", -mission.planet.radius_m));
+        }
+    }
+    let options = SimulateOptions { periapsis_altitude_m: args.periapsis_altitude_m, ..SimulateOptions::default() };
+    let trajectory = simulate_with_options(&mission, &options).map_err(|e| e.to_string())?;
     if let Some(path) = &args.csv {
         write_atomically(path, |w| trajectory.write_csv(w))?;
     }
@@ -175,6 +181,28 @@ pub fn results(t: &Trajectory) -> String {
     let _ = writeln!(o, "    flight-path angle       {:.4} deg", f.flight_path_angle_deg);
     let _ = writeln!(o, "    heading (azimuth)       {:.4} deg", f.heading_deg);
     let _ = writeln!(o, "    mass                    {:.3} kg", f.mass_kg);
+    match (&s.orbit, &s.delta_v) {
+        (Some(orbit), Some(dv)) => {
+            let opt = |v: Option<f64>, unit: &str, scale: f64| v.map_or("n/a".to_string(), |x| format!("{:.3} {unit}", x / scale));
+            let _ = writeln!(o, "  orbit after exit          {:?}", orbit.conic);
+            let _ = writeln!(o, "    semi-major axis         {}", opt(orbit.semi_major_axis_m, "km", 1e3));
+            let _ = writeln!(o, "    eccentricity            {:.6}", orbit.eccentricity);
+            let _ = writeln!(o, "    inclination             {:.4} deg", orbit.inclination_deg);
+            let _ = writeln!(o, "    RAAN, arg. of periapsis {:.4} deg, {:.4} deg (from the prime meridian at entry)", orbit.raan_deg, orbit.arg_periapsis_deg);
+            let _ = writeln!(o, "    true anomaly at exit    {:.4} deg", orbit.true_anomaly_deg);
+            let _ = writeln!(o, "    period                  {}", opt(orbit.period_s, "s", 1.0));
+            let _ = writeln!(o, "    apoapsis altitude       {}", opt(orbit.apoapsis_altitude_m, "km", 1e3));
+            let _ = writeln!(o, "    periapsis altitude      {:.3} km", orbit.periapsis_altitude_m / 1e3);
+            let _ = writeln!(o, "    time from entry to apoapsis {}", opt(orbit.time_to_apoapsis_s, "s", 1.0));
+            let _ = writeln!(o, "  delta-V");
+            let _ = writeln!(o, "    aerocapture (inertial)  {:.3} m/s", dv.aerocapture_m_s);
+            let _ = writeln!(o, "    apoapsis burn           {}", opt(dv.apoapsis_burn_m_s, "m/s", 1.0));
+            let _ = writeln!(o, "    total                   {}", opt(dv.total_m_s, "m/s", 1.0));
+        }
+        _ => {
+            let _ = writeln!(o, "  orbit after exit          none (the run did not exit the atmosphere)");
+        }
+    }
     let st = &s.stats;
     let _ = writeln!(
         o,

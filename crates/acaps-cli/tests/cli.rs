@@ -42,7 +42,7 @@ fn simulate_prints_preflight_and_results() {
     let o = acaps(&["simulate", &mission("mars2007.toml")]);
     assert!(o.status.success(), "{}", stderr(&o));
     let text = stdout(&o);
-    for needle in ["PRE-FLIGHT", "RESULTS", "degree 3: table density, inverse-square gravity, rotating planet", "568.5 kg", "atmospheric exit", "minimum altitude", "peak heat rate", "W/cm^2"] {
+    for needle in ["PRE-FLIGHT", "RESULTS", "degree 3: table density, inverse-square gravity, rotating planet", "568.5 kg", "atmospheric exit", "minimum altitude", "peak heat rate", "W/cm^2", "orbit after exit", "apoapsis burn"] {
         assert!(text.contains(needle), "missing {needle:?} in\n{text}");
     }
 }
@@ -62,6 +62,24 @@ fn json_summary_has_the_documented_keys() {
         assert!(v["stats"][k].is_number(), "stats.{k}");
     }
     assert_eq!(v["termination"], "atmospheric_exit");
+    for k in ["type", "semi_major_axis_m", "eccentricity", "inclination_deg", "raan_deg", "arg_periapsis_deg", "true_anomaly_deg", "period_s", "apoapsis_altitude_m", "periapsis_altitude_m", "time_to_apoapsis_s"] {
+        assert!(!v["orbit"][k].is_null(), "orbit.{k}");
+    }
+    assert_eq!(v["orbit"]["type"], "elliptic");
+    for k in ["aerocapture_m_s", "apoapsis_burn_m_s", "total_m_s"] {
+        assert!(v["delta_v"][k].is_number(), "delta_v.{k}");
+    }
+}
+
+#[test]
+fn periapsis_target_changes_the_burn() {
+    let circ: serde_json::Value = serde_json::from_slice(&acaps(&["simulate", &mission("mars2007.toml"), "--json"]).stdout).unwrap();
+    let o = acaps(&["simulate", &mission("mars2007.toml"), "--json", "--periapsis-altitude-m", "200e3"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let low: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!(low["delta_v"]["apoapsis_burn_m_s"].as_f64().unwrap() < circ["delta_v"]["apoapsis_burn_m_s"].as_f64().unwrap());
+    let o = acaps(&["simulate", &mission("mars2007.toml"), "--periapsis-altitude-m", "nan"]);
+    assert!(!o.status.success() && stderr(&o).contains("--periapsis-altitude-m"));
 }
 
 #[test]

@@ -371,3 +371,68 @@ fn pow(base: f64, exponent: f64) -> f64 {
         base.powf(exponent)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::atmosphere::Exponential;
+
+    fn mars(models: Models) -> Dynamics {
+        let planet = crate::planet::preset("mars").unwrap();
+        let vehicle = Vehicle {
+            mass_kg: 500.0,
+            area_m2: 2.0,
+            aerodynamics: Aerodynamics::Constant { cl: 0.0, cd: 1.0 },
+            nose_radius_m: 1.0,
+            isp_s: 300.0,
+        };
+        let atm = Atmosphere::Exponential(Exponential { density_kg_m3: 0.02, reference_altitude_m: 0.0, scale_height_m: 11.1e3 });
+        Dynamics::new(&planet, atm, 0.02, &vehicle, planet.heating, models)
+    }
+
+    /// v_I = v_rel + Ω × r on states whose inertial velocity is known in
+    /// closed form: flying east on the equator the planet adds Ω r to the
+    /// speed; flying north at latitude φ it adds Ω r cos φ eastward.
+    #[test]
+    fn inertial_velocity_adds_the_planet_rotation() {
+        let d = mars(Models::fidelity(3).unwrap());
+        let omega = d.omega(); // canonical Ω τ
+        let x = d.canonical_state(100e3, 0.0, 0.0, 4000.0, 0.0, 0.0); // ψ = 0: east
+        let (p, v) = d.position_velocity(&x);
+        let v_rel = 4000.0 / d.scales().speed_m_s;
+        assert!((v[1] - (v_rel + omega * x[R])).abs() < 1e-15 && v[0].abs() < 1e-15 && v[2].abs() < 1e-15);
+        assert!((p[0] - x[R]).abs() < 1e-15);
+        let lat = 40f64.to_radians();
+        let x = d.canonical_state(100e3, 1.0, lat, 4000.0, std::f64::consts::FRAC_PI_2, 0.0); // north
+        let (_, v) = d.position_velocity(&x);
+        let speed = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        let expected = (v_rel * v_rel + (omega * x[R] * lat.cos()).powi(2)).sqrt();
+        assert!((speed - expected).abs() < 1e-14, "{speed} vs {expected}");
+        // Non-rotating models add nothing.
+        let d1 = mars(Models::fidelity(1).unwrap());
+        let x = d1.canonical_state(100e3, 0.0, 0.0, 4000.0, 0.0, 0.0);
+        assert!((d1.position_velocity(&x).1[1] - v_rel).abs() < 1e-15);
+    }
+
+    /// Canonical scales (MODEL.md §5): V = √(μ/R), τ = R/V, and the thrust
+    /// and heating units reproduce their SI forms.
+    #[test]
+    fn canonical_scales_are_consistent() {
+        let d = mars(Models::fidelity(5).unwrap());
+        let s = d.scales();
+        let planet = crate::planet::preset("mars").unwrap();
+        assert!((s.speed_m_s - (planet.mu_m3_s2 / planet.radius_m).sqrt()).abs() < 1e-9);
+        assert!((s.time_s - planet.radius_m / s.speed_m_s).abs() < 1e-9);
+        // 1000 N on 500 kg is 2 m/s² = 2 / (V²/R) canonical.
+        let x = d.canonical_state(200e3, 0.0, 0.0, 4000.0, 0.0, 0.0);
+        let f = d.forces(&x, &Command { thrust_n: 1000.0, ..Command::default() });
+        assert!((f.thrust * s.acceleration_m_s2() - 2.0).abs() < 1e-12);
+        // Mass flow 1000/(g₀ 300) kg/s.
+        let mdot = -f.mass_rate * s.mass_kg / s.time_s;
+        assert!((mdot - 1000.0 / (STANDARD_GRAVITY_M_S2 * 300.0)).abs() < 1e-12);
+        // Heat rate: C ρ^0.5 v^3 / √Rn in W/m².
+        let rho = 0.02 * (-200e3f64 / 11.1e3).exp();
+        let q = planet.heating.coefficient * rho.sqrt() * 4000f64.powi(3);
+        assert!((f.heat_rate * s.heat_rate_w_m2 - q).abs() < 1e-12 * q);
+    }
+}

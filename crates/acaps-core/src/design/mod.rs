@@ -1,4 +1,5 @@
 //! Mission design functions (MODEL.md §9): orbit after exit, corridor,
 //! gamma targeting and fidelity comparison. Filled by the design issue.
 
+pub mod kepler;
 pub mod orbit;

@@ -152,6 +152,171 @@ pub fn elements(r: [f64; 3], v: [f64; 3], mu: f64) -> Elements {
     }
 }
 
+/// ΔV of the burn at apoapsis that moves periapsis to radius
+/// `periapsis_radius` (positive: prograde), for a closed orbit: the speed
+/// at apoapsis r_a changes from √(2μ r_p / (r_a (r_a + r_p))) to
+/// √(2μ r_p' / (r_a (r_a + r_p'))) (vis-viva). With r_p' = r_a it
+/// circularises: √(μ/r_a) − v_a.
+pub fn apoapsis_burn(elements: &Elements, mu: f64, periapsis_radius: f64) -> Option<f64> {
+    let ra = elements.apoapsis_radius()?;
+    let rp = elements.periapsis_radius();
+    let v_before = (2.0 * mu * rp / (ra * (ra + rp))).sqrt();
+    let v_after = (2.0 * mu * periapsis_radius / (ra * (ra + periapsis_radius))).sqrt();
+    Some(v_after - v_before)
+}
+
+/// ΔV bookkeeping of a capture, m/s.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct DeltaV {
+    /// Inertial speed at entry minus inertial speed at exit: what the
+    /// atmosphere took off.
+    pub aerocapture_m_s: f64,
+    /// The apoapsis burn that raises periapsis to the requested altitude
+    /// (default: the apoapsis altitude, circularising); `None` when the
+    /// exit orbit is not closed.
+    pub apoapsis_burn_m_s: Option<f64>,
+    /// Aerocapture plus the magnitude of the apoapsis burn: the total change
+    /// of orbital speed the capture needed (aerodynamic + propulsive);
+    /// `None` when not closed.
+    pub total_m_s: Option<f64>,
+}
+
+/// The orbit after atmospheric exit (the `orbit` block of `acaps simulate`).
+/// Inertial axes are the planet-fixed axes at the entry epoch (x toward
+/// longitude 0, z along the spin axis), so RAAN is measured from the prime
+/// meridian at entry.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct OrbitSummary {
+    #[serde(rename = "type")]
+    pub conic: ConicType,
+    /// Semi-major axis, m (negative for a hyperbola; `None` for a parabola).
+    pub semi_major_axis_m: Option<f64>,
+    pub eccentricity: f64,
+    pub inclination_deg: f64,
+    pub raan_deg: f64,
+    pub arg_periapsis_deg: f64,
+    pub true_anomaly_deg: f64,
+    /// Period, s (closed orbits).
+    pub period_s: Option<f64>,
+    /// Apoapsis altitude over the reference sphere, m (closed orbits).
+    pub apoapsis_altitude_m: Option<f64>,
+    pub periapsis_altitude_m: f64,
+    /// Time from entry to the first apoapsis after exit, s (closed orbits).
+    pub time_to_apoapsis_s: Option<f64>,
+}
+
+/// The orbit after exit: elements, summary, ΔV, and the exit state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OrbitAfterExit {
+    pub elements: Elements,
+    pub summary: OrbitSummary,
+    pub delta_v: DeltaV,
+    /// Exit time since entry, s.
+    pub exit_time_s: f64,
+    /// Inertial position (m) and velocity (m/s) at exit.
+    pub position_m: [f64; 3],
+    pub velocity_m_s: [f64; 3],
+}
+
+/// Builds the orbit report from the inertial states at entry and exit (SI).
+/// `periapsis_altitude_m` is the target of the apoapsis burn (`None`: the
+/// apoapsis altitude, i.e. circularise).
+pub fn after_exit(
+    mu: f64,
+    radius_m: f64,
+    entry_velocity_m_s: [f64; 3],
+    exit_time_s: f64,
+    position_m: [f64; 3],
+    velocity_m_s: [f64; 3],
+    periapsis_altitude_m: Option<f64>,
+) -> OrbitAfterExit {
+    let el = elements(position_m, velocity_m_s, mu);
+    let apo = el.apoapsis_radius();
+    let summary = OrbitSummary {
+        conic: el.conic,
+        semi_major_axis_m: el.semi_major_axis.is_finite().then_some(el.semi_major_axis),
+        eccentricity: el.eccentricity,
+        inclination_deg: el.inclination.to_degrees(),
+        raan_deg: el.raan.to_degrees(),
+        arg_periapsis_deg: el.arg_periapsis.to_degrees(),
+        true_anomaly_deg: el.true_anomaly.to_degrees(),
+        period_s: el.period(mu),
+        apoapsis_altitude_m: apo.map(|ra| ra - radius_m),
+        periapsis_altitude_m: el.periapsis_radius() - radius_m,
+        time_to_apoapsis_s: el.time_to_apoapsis(mu).map(|t| exit_time_s + t),
+    };
+    let aerocapture_m_s = norm(entry_velocity_m_s) - norm(velocity_m_s);
+    let burn = apo.and_then(|ra| apoapsis_burn(&el, mu, periapsis_altitude_m.map_or(ra, |h| radius_m + h)));
+    OrbitAfterExit {
+        elements: el,
+        summary,
+        delta_v: DeltaV { aerocapture_m_s, apoapsis_burn_m_s: burn, total_m_s: burn.map(|b| aerocapture_m_s + b.abs()) },
+        exit_time_s,
+        position_m,
+        velocity_m_s,
+    }
+}
+
+/// One point of the post-exit orbit (for plots): time since entry, the
+/// planet-fixed position (accounting for the planet's rotation since entry)
+/// and the inertial one.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct OrbitSample {
+    pub time_s: f64,
+    pub altitude_m: f64,
+    pub latitude_deg: f64,
+    pub longitude_deg: f64,
+    pub x_m: f64,
+    pub y_m: f64,
+    pub z_m: f64,
+}
+
+/// Samples the post-exit conic at `n` + 1 equally spaced times: over one
+/// period for a closed orbit, until the radius reaches 5 planet radii for
+/// an open one (two-body, [`super::kepler::propagate`]).
+pub fn sample_orbit(orbit: &OrbitAfterExit, mu: f64, radius_m: f64, rotation_rad_s: f64, n: usize) -> Vec<OrbitSample> {
+    let el = &orbit.elements;
+    let span = match el.period(mu) {
+        Some(p) => p,
+        None => {
+            // Time from now to r = 5R on the open conic, by doubling then
+            // bisection on the propagated radius (monotone once outbound).
+            let target = 5.0 * radius_m;
+            let r_at = |t: f64| norm(super::kepler::propagate(orbit.position_m, orbit.velocity_m_s, mu, t).0);
+            let mut hi = 60.0;
+            while r_at(hi) < target && hi < 1e9 {
+                hi *= 2.0;
+            }
+            let mut lo = 0.0;
+            for _ in 0..60 {
+                let mid = 0.5 * (lo + hi);
+                if r_at(mid) < target { lo = mid } else { hi = mid }
+            }
+            hi
+        }
+    };
+    (0..=n)
+        .map(|k| {
+            let dt = span * k as f64 / n as f64;
+            let (r, _) = super::kepler::propagate(orbit.position_m, orbit.velocity_m_s, mu, dt);
+            let t = orbit.exit_time_s + dt;
+            // Planet-fixed = inertial rotated back by Ω t.
+            let (s, c) = (rotation_rad_s * t).sin_cos();
+            let pf = [c * r[0] + s * r[1], -s * r[0] + c * r[1], r[2]];
+            let rn = norm(r);
+            OrbitSample {
+                time_s: t,
+                altitude_m: rn - radius_m,
+                latitude_deg: (pf[2] / rn).asin().to_degrees(),
+                longitude_deg: pf[1].atan2(pf[0]).to_degrees().rem_euclid(360.0),
+                x_m: r[0],
+                y_m: r[1],
+                z_m: r[2],
+            }
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -187,6 +352,24 @@ mod tests {
         assert_eq!(kind(1.5), ConicType::Hyperbolic);
         assert!(elements([1.0, 0.0, 0.0], [0.0, 1.5, 0.0], 1.0).energy > 0.0);
         assert!(elements([1.0, 0.0, 0.0], [0.0, 1.2, 0.0], 1.0).energy < 0.0);
+    }
+
+    /// Hand formulas (vis-viva): an orbit with periapsis 1 and apoapsis 3
+    /// (μ = 1, a = 2): v_a = √(2·1/(3·4)) = √(1/6); circular speed at 3 is
+    /// √(1/3); raising periapsis to 2 needs √(2·2/(3·5)) − √(1/6).
+    #[test]
+    fn apoapsis_burns_match_hand_formulas() {
+        // Periapsis 1 with speed from vis-viva √(μ(2/r − 1/a)) = √1.5.
+        let el = elements([1.0, 0.0, 0.0], [0.0, 1.5f64.sqrt(), 0.0], 1.0);
+        assert!((el.apoapsis_radius().unwrap() - 3.0).abs() < 1e-14);
+        let circ = apoapsis_burn(&el, 1.0, 3.0).unwrap();
+        assert!((circ - ((1.0f64 / 3.0).sqrt() - (1.0f64 / 6.0).sqrt())).abs() < 1e-15);
+        let raise = apoapsis_burn(&el, 1.0, 2.0).unwrap();
+        assert!((raise - ((4.0f64 / 15.0).sqrt() - (1.0f64 / 6.0).sqrt())).abs() < 1e-15);
+        // Keeping the periapsis costs nothing.
+        assert!(apoapsis_burn(&el, 1.0, 1.0).unwrap().abs() < 1e-15);
+        let hyperbola = elements([1.0, 0.0, 0.0], [0.0, 1.5, 0.0], 1.0);
+        assert!(apoapsis_burn(&hyperbola, 1.0, 1.0).is_none());
     }
 
     #[test]

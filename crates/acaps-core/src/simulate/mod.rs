@@ -21,6 +21,7 @@ use std::time::Instant;
 
 use thiserror::Error;
 
+use crate::design::orbit::{self, OrbitAfterExit, OrbitSample};
 use crate::dynamics::{Dynamics, GAMMA, LAT, N, R, V};
 use crate::guidance::{
     Command, ConstantGuidance, Guidance, GuidanceDerived, GuidanceInput, GuidanceRate, ScheduledGuidance,
@@ -64,16 +65,22 @@ pub enum SimulationError {
 /// What to record besides the summary.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SimulateOptions {
-    /// Sample the outputs on the mission's output step (false: summary only,
-    /// the fast path of design searches).
+    /// Sample the outputs on the mission's output step, and the post-exit
+    /// orbit (false: summary only, the fast path of design searches).
     pub samples: bool,
+    /// Target periapsis altitude of the apoapsis burn after exit, m
+    /// (`None`: the apoapsis altitude, i.e. circularise).
+    pub periapsis_altitude_m: Option<f64>,
 }
 
 impl Default for SimulateOptions {
     fn default() -> Self {
-        Self { samples: true }
+        Self { samples: true, periapsis_altitude_m: None }
     }
 }
+
+/// Number of intervals of the sampled post-exit orbit.
+pub const ORBIT_SAMPLES: usize = 360;
 
 /// A flown trajectory.
 #[derive(Debug, Clone, PartialEq)]
@@ -81,6 +88,11 @@ pub struct Trajectory {
     /// Outputs at every output step from entry, then at the final time.
     pub samples: Vec<Sample>,
     pub summary: Summary,
+    /// The orbit after atmospheric exit (None unless the run exited).
+    pub orbit: Option<OrbitAfterExit>,
+    /// The post-exit conic sampled over one period (closed) or out to five
+    /// planet radii (open), when samples are on.
+    pub orbit_samples: Vec<OrbitSample>,
 }
 
 impl Trajectory {
@@ -205,6 +217,7 @@ struct Flight<'a> {
     final_tx: Option<(f64, [f64; N])>,
     /// The time limit, s (reported exactly, not through t̄·τ).
     duration_s: f64,
+    periapsis_altitude_m: Option<f64>,
     x0: [f64; N],
 }
 
@@ -274,6 +287,7 @@ impl<'a> Flight<'a> {
             termination: None,
             final_tx: None,
             duration_s: sim.duration_s,
+            periapsis_altitude_m: options.periapsis_altitude_m,
             x0,
             system,
         };
@@ -439,8 +453,17 @@ impl<'a> Flight<'a> {
         let fs = d.flight_state(&x);
         let stats = self.integ.stats();
         let to_g = s.acceleration_m_s2() / STANDARD_GRAVITY_M_S2;
+        let termination = self.termination.unwrap_or(Termination::TimeLimit);
+        let orbit = (termination == Termination::AtmosphericExit).then(|| self.orbit_after_exit(t, &x));
+        let orbit_samples = match &orbit {
+            Some(o) if self.samples_on => {
+                let omega = d.omega() / s.time_s;
+                orbit::sample_orbit(o, s.length_m * s.speed_m_s * s.speed_m_s, s.length_m, omega, ORBIT_SAMPLES)
+            }
+            _ => Vec::new(),
+        };
         let summary = Summary {
-            termination: self.termination.unwrap_or(Termination::TimeLimit),
+            termination,
             min_altitude_m: self.min_altitude.1,
             time_of_min_altitude_s: self.min_altitude.0 * s.time_s,
             max_g_load: self.g_load.best.1 * to_g,
@@ -459,6 +482,8 @@ impl<'a> Flight<'a> {
                 heading_deg: output::wrap_deg(90.0 - fs.heading_rad.to_degrees()),
                 mass_kg: fs.mass_kg,
             },
+            orbit: orbit.map(|o| o.summary),
+            delta_v: orbit.map(|o| o.delta_v),
             stats: RunStats {
                 rhs_evaluations: stats.rhs_evaluations,
                 steps_accepted: stats.steps_accepted,
@@ -466,7 +491,24 @@ impl<'a> Flight<'a> {
                 wall_time_s: started.elapsed().as_secs_f64(),
             },
         };
-        Trajectory { samples: self.samples, summary }
+        Trajectory { samples: self.samples, summary, orbit, orbit_samples }
+    }
+
+    /// The orbit after exit at canonical (t, x): inertial state in SI (MODEL.md §6,
+    /// v_I = v_rel + Ω × r, inertial axes = planet-fixed axes at entry).
+    fn orbit_after_exit(&self, t: f64, x: &[f64; N]) -> OrbitAfterExit {
+        let d = self.system.dynamics;
+        let s = d.scales();
+        let inertial = |t: f64, x: &[f64; N]| {
+            let (p, v) = d.position_velocity(x);
+            let (sa, ca) = (d.omega() * t).sin_cos();
+            let rot = |a: [f64; 3], k: f64| [k * (ca * a[0] - sa * a[1]), k * (sa * a[0] + ca * a[1]), k * a[2]];
+            (rot(p, s.length_m), rot(v, s.speed_m_s))
+        };
+        let (_, v_entry) = inertial(0.0, &self.x0);
+        let (r_exit, v_exit) = inertial(t, x);
+        let mu = s.length_m * s.speed_m_s * s.speed_m_s;
+        orbit::after_exit(mu, s.length_m, v_entry, self.seconds(t), r_exit, v_exit, self.periapsis_altitude_m)
     }
 }
 

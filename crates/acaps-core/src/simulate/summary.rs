@@ -2,6 +2,8 @@
 
 use serde::Serialize;
 
+use crate::design::orbit::{DeltaV, OrbitSummary};
+
 /// Why a trajectory ended (errors are `SimulationError`s instead).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -68,5 +70,9 @@ pub struct Summary {
     pub delta_v_m_s: f64,
     #[serde(rename = "final")]
     pub final_state: FinalState,
+    /// The orbit after atmospheric exit (`None` unless the run exited).
+    pub orbit: Option<OrbitSummary>,
+    /// ΔV of the capture (`None` unless the run exited).
+    pub delta_v: Option<DeltaV>,
     pub stats: RunStats,
 }

@@ -1,0 +1,109 @@
+//! Two-body propagation of a state by a time step with universal variables
+//! (Vallado, *Fundamentals of Astrodynamics and Applications*, algorithm 8
+//! KEPLER; Curtis, *Orbital Mechanics for Engineering Students*, §3.7),
+//! valid for every conic.
+
+/// Stumpff functions C(z) and S(z) (series near z = 0 where the closed
+/// forms lose all digits).
+fn stumpff(z: f64) -> (f64, f64) {
+    if z > 1e-6 {
+        let s = z.sqrt();
+        ((1.0 - s.cos()) / z, (s - s.sin()) / (s * z))
+    } else if z < -1e-6 {
+        let s = (-z).sqrt();
+        ((s.cosh() - 1.0) / (-z), (s.sinh() - s) / (s * -z))
+    } else {
+        // Taylor series to z²: error O(z³) < 1e-18 for |z| ≤ 1e-6.
+        (0.5 - z / 24.0 + z * z / 720.0, 1.0 / 6.0 - z / 120.0 + z * z / 5040.0)
+    }
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// The state (r, v) after `dt` on the conic through (r0, v0) about μ.
+///
+/// ```
+/// use acaps_core::design::kepler::propagate;
+/// // A circular orbit of radius 1 (μ = 1) a quarter period later.
+/// let (r, _) = propagate([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], 1.0, std::f64::consts::FRAC_PI_2);
+/// assert!((r[0]).abs() < 1e-12 && (r[1] - 1.0).abs() < 1e-12);
+/// ```
+pub fn propagate(r0: [f64; 3], v0: [f64; 3], mu: f64, dt: f64) -> ([f64; 3], [f64; 3]) {
+    let r0n = dot(r0, r0).sqrt();
+    let vr0 = dot(r0, v0) / r0n;
+    let sqrt_mu = mu.sqrt();
+    // α = 1/a (negative for hyperbolas, zero for parabolas).
+    let alpha = 2.0 / r0n - dot(v0, v0) / mu;
+    // Initial guess of the universal anomaly χ (Vallado): elliptic χ ≈ √μ α Δt.
+    let mut chi = if alpha > 1e-12 {
+        sqrt_mu * alpha * dt
+    } else {
+        sqrt_mu * dt.abs() / r0n * dt.signum()
+    };
+    // Newton on the universal Kepler equation; 50 iterations is far beyond
+    // the quadratic convergence needed from these guesses (typically < 8).
+    for _ in 0..50 {
+        let z = alpha * chi * chi;
+        let (c, s) = stumpff(z);
+        let chi2 = chi * chi;
+        let f = r0n * vr0 / sqrt_mu * chi2 * c + (1.0 - alpha * r0n) * chi2 * chi * s + r0n * chi - sqrt_mu * dt;
+        let fp = r0n * vr0 / sqrt_mu * chi * (1.0 - z * s) + (1.0 - alpha * r0n) * chi2 * c + r0n;
+        let step = f / fp;
+        chi -= step;
+        if step.abs() <= 1e-14 * chi.abs().max(1e-300) {
+            break;
+        }
+    }
+    let z = alpha * chi * chi;
+    let (c, s) = stumpff(z);
+    let chi2 = chi * chi;
+    // Lagrange coefficients f, g and their rates.
+    let f = 1.0 - chi2 / r0n * c;
+    let g = dt - chi2 * chi / sqrt_mu * s;
+    let r = [f * r0[0] + g * v0[0], f * r0[1] + g * v0[1], f * r0[2] + g * v0[2]];
+    let rn = dot(r, r).sqrt();
+    let fdot = sqrt_mu / (rn * r0n) * (alpha * chi2 * chi * s - chi);
+    let gdot = 1.0 - chi2 / rn * c;
+    let v = [fdot * r0[0] + gdot * v0[0], fdot * r0[1] + gdot * v0[1], fdot * r0[2] + gdot * v0[2]];
+    (r, v)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn energy(r: [f64; 3], v: [f64; 3]) -> f64 {
+        0.5 * dot(v, v) - 1.0 / dot(r, r).sqrt()
+    }
+
+    #[test]
+    fn an_ellipse_closes_after_one_period() {
+        // a = 1/(2 − 1.44) for r = 1, v = 1.2 (μ = 1); period 2π a^1.5.
+        let (r0, v0) = ([1.0, 0.0, 0.0], [0.0, 1.2, 0.1]);
+        let a = 1.0 / (2.0 - dot(v0, v0));
+        let period = std::f64::consts::TAU * a.powf(1.5);
+        let (r, v) = propagate(r0, v0, 1.0, period);
+        for i in 0..3 {
+            assert!((r[i] - r0[i]).abs() < 1e-11 && (v[i] - v0[i]).abs() < 1e-11, "{r:?} {v:?}");
+        }
+    }
+
+    #[test]
+    fn energy_is_kept_on_every_conic_and_backwards() {
+        for speed in [0.8, 1.0, 1.3, 2f64.sqrt(), 1.8] {
+            let (r0, v0) = ([1.0, 0.2, 0.0], [0.1, speed, 0.3]);
+            for dt in [-3.0, 0.5, 7.0] {
+                let (r, v) = propagate(r0, v0, 1.0, dt);
+                let (e0, e) = (energy(r0, v0), energy(r, v));
+                assert!((e - e0).abs() < 1e-11 * e0.abs().max(1.0), "speed {speed} dt {dt}: {e} vs {e0}");
+                // And back again.
+                let (rb, vb) = propagate(r, v, 1.0, -dt);
+                for i in 0..3 {
+                    assert!((rb[i] - r0[i]).abs() < 1e-10 && (vb[i] - v0[i]).abs() < 1e-10);
+                }
+            }
+        }
+    }
+}
