@@ -19,7 +19,7 @@ fn trajectory(c: &mut Criterion) {
         let mut m = mars2007();
         m.simulation.rtol = rtol;
         for (name, samples) in [("summary", false), ("samples_1s", true)] {
-            let options = SimulateOptions { samples };
+            let options = SimulateOptions { samples, ..SimulateOptions::default() };
             group.bench_function(format!("rtol_{rtol:e}/{name}"), |b| {
                 b.iter(|| simulate_with_options(black_box(&m), &options).expect("flies"))
             });
