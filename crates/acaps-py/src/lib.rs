@@ -1,13 +1,30 @@
-//! Python bindings for acaps (`import acaps`).
+//! Python bindings for acaps: the compiled module `acaps._acaps`, wrapped by
+//! the Python package `acaps` (`python/acaps/`).
 //!
-//! Placeholder module: the Python issue adds the API (simulate, corridor,
-//! gamma, compare) on top of `acaps-core`. Physics never lives here.
+//! Thin wrappers over `acaps-core` only: no physics here. Missions go
+//! through the core's parser and validation, flights through the core's
+//! `simulate`, with the GIL released; errors become Python exceptions in
+//! one place (`py_errors.rs`).
 
 use pyo3::prelude::*;
 
-/// The compiled extension module `acaps._acaps`.
+mod convert;
+mod html;
+mod mission;
+pub mod py_errors;
+mod simulate;
+mod trajectory;
+
+/// The compiled extension module `acaps._acaps` (use the package `acaps`).
 #[pymodule]
 fn _acaps(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    py_errors::register(m)?;
+    m.add_class::<mission::PyMission>()?;
+    m.add_class::<trajectory::PyTrajectory>()?;
+    m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(simulate::simulate_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(simulate::sweep_flight_path_angle, m)?)?;
+    m.add_function(wrap_pyfunction!(mission::_mission_from_state, m)?)?;
     Ok(())
 }

@@ -1,0 +1,66 @@
+"""acaps: aerocapture and planetary-entry trajectory simulation.
+
+The Python module of acaps, over the Rust core ``acaps-core``::
+
+    import acaps
+    mission = acaps.Mission.from_toml("missions/mars2007.toml")
+    t = acaps.simulate(mission)
+    t.altitude_m            # numpy array, m (every CSV column is an attribute)
+    t.summary               # dict, the keys of ``acaps simulate --json``
+    t.orbit                 # the orbit after exit, or None
+    steeper = mission.replace(entry={"flight_path_angle_deg": -10.6})
+    runs = acaps.sweep_flight_path_angle(mission, [-10.2, -10.4, -10.6])  # parallel
+    acaps.plot.state(t)     # matplotlib Figure (needs acaps[plot])
+    acaps.globe(t)          # plotly Figure, 3-D (needs acaps[plot])
+
+Conventions: SI units (names carry them: ``altitude_m``,
+``heat_rate_w_cm2``), angles in degrees, heading = azimuth clockwise from
+north (90° = east), bank 0° lift up / 180° lift down / positive = left
+turn, speed and flight-path angle relative to the rotating planet.
+
+Errors: ``acaps.MissionError`` (invalid or unreadable mission) and
+``acaps.SimulationError`` (a flight that cannot be completed), both
+subclasses of ``acaps.AcapsError`` and of ``ValueError``, with the core's
+message.
+"""
+
+from ._acaps import (
+    AcapsError,
+    Mission,
+    MissionError,
+    SimulationError,
+    Trajectory,
+    __version__,
+    simulate,
+    simulate_batch,
+    sweep_flight_path_angle,
+)
+from ._globe import globe
+
+__all__ = [
+    "AcapsError",
+    "Mission",
+    "MissionError",
+    "SimulationError",
+    "Trajectory",
+    "__version__",
+    "globe",
+    "plot",
+    "simulate",
+    "simulate_batch",
+    "sweep_flight_path_angle",
+]
+
+
+def __getattr__(name):
+    # ``acaps.plot`` is imported on first use so that ``import acaps`` does
+    # not need matplotlib.
+    if name == "plot":
+        import importlib
+
+        return importlib.import_module(".plot", __name__)
+    raise AttributeError(f"module 'acaps' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | {"plot"})

@@ -1,0 +1,2 @@
+def globe(*a, **k):
+    raise NotImplementedError

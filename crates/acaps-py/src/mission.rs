@@ -1,0 +1,365 @@
+//! `acaps.Mission`: a validated mission, with the TOML table it came from.
+//!
+//! Every way of making a mission goes through the core's parser and
+//! validation (`Mission::from_file` / `Mission::from_toml_str`), so the
+//! checks and messages are the CLI's. A dict is written as TOML text first.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use acaps_core::mission::{GuidanceSpec, Mission as CoreMission};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::convert::{self, Unwritable};
+use crate::html;
+use crate::py_errors;
+
+/// A validated acaps mission (planet, atmosphere, vehicle, heating, entry
+/// state, guidance, simulation settings).
+///
+/// Make one with `Mission.from_toml(path)`, `Mission.from_toml_str(text)` or
+/// `Mission.from_dict({...})` (the keys of the TOML file, see
+/// docs/mission-format.md), and derive variants with
+/// `mission.replace(entry={"flight_path_angle_deg": -10.5})`. A mission is
+/// immutable; `replace` returns a new one. Units are SI, angles degrees,
+/// heading the azimuth clockwise from north.
+///
+/// Invalid input raises `acaps.MissionError` with every problem listed.
+#[pyclass(frozen, module = "acaps", name = "Mission")]
+pub struct PyMission {
+    /// The validated core mission.
+    pub(crate) inner: Arc<CoreMission>,
+    /// The table as written (file or dict); `replace` edits it and re-parses.
+    table: toml::Table,
+    /// Name used in messages (the file path, or "<dict>").
+    source_name: String,
+    /// Directory that relative table paths resolve against.
+    base_dir: PathBuf,
+}
+
+impl PyMission {
+    /// Builds from a TOML table through TOML text and the core's parser.
+    fn from_table(
+        py: Python<'_>,
+        table: toml::Table,
+        source_name: String,
+        base_dir: PathBuf,
+        source: Option<PathBuf>,
+    ) -> PyResult<Self> {
+        let text = toml::to_string(&table).map_err(|e| {
+            py_errors::input_problem(py, &source_name, "(mission)", "", &format!("cannot be written as TOML: {e}"))
+        })?;
+        let mut inner = py
+            .detach(|| CoreMission::from_toml_str(&text, &source_name, &base_dir))
+            .map_err(|e| py_errors::mission_error(py, &e))?;
+        inner.source = source;
+        Ok(Self { inner: Arc::new(inner), table, source_name, base_dir })
+    }
+
+    /// The same mission with the core struct changed by `edit` and the
+    /// table changed to match (for sweeps that set one value directly).
+    pub(crate) fn with_core(&self, inner: CoreMission, table: toml::Table) -> Self {
+        Self { inner: Arc::new(inner), table, source_name: self.source_name.clone(), base_dir: self.base_dir.clone() }
+    }
+
+    /// The table as written.
+    pub(crate) fn table(&self) -> &toml::Table {
+        &self.table
+    }
+
+    fn unwritable(&self, py: Python<'_>, u: Unwritable) -> PyErr {
+        py_errors::input_problem(py, &self.source_name, &u.field, &u.value, &u.message)
+    }
+
+    /// A one-line description (used by repr and by trajectories).
+    pub(crate) fn describe(&self) -> String {
+        let m = &*self.inner;
+        let e = &m.entry;
+        let fidelity = match m.simulation.fidelity {
+            Some(d) => format!("fidelity {d}"),
+            None => "custom models".to_string(),
+        };
+        format!(
+            "{:?}: {}, {fidelity}; entry {:.1} km, {:.3}°{} {:.3}°E, {:.1} m/s, γ {:.3}°, heading {:.1}°",
+            m.name,
+            m.planet.name,
+            e.altitude_m / 1e3,
+            e.latitude_deg.abs(),
+            if e.latitude_deg >= 0.0 { "N" } else { "S" },
+            e.longitude_deg,
+            e.speed_m_s,
+            e.flight_path_angle_deg,
+            e.heading_deg
+        )
+    }
+}
+
+fn dict_of<'py>(py: Python<'py>, items: &[(&str, Bound<'py, PyAny>)]) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for (k, v) in items {
+        d.set_item(*k, v)?;
+    }
+    Ok(d)
+}
+
+fn f<'py>(py: Python<'py>, x: f64) -> Bound<'py, PyAny> {
+    pyo3::types::PyFloat::new(py, x).into_any()
+}
+
+#[pymethods]
+impl PyMission {
+    /// Reads and validates a mission file (TOML).
+    ///
+    /// Table paths in the file are relative to the file's directory.
+    /// Raises `acaps.MissionError` (unreadable file, TOML syntax error with
+    /// line and column, or every invalid key/value).
+    #[staticmethod]
+    fn from_toml(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
+        let inner = py.detach(|| CoreMission::from_file(&path)).map_err(|e| py_errors::mission_error(py, &e))?;
+        // The file parsed as TOML and validated just now, so reading and
+        // parsing it again succeeds unless it changed in between.
+        let text = std::fs::read_to_string(&path).map_err(|e| {
+            py_errors::mission_error(
+                py,
+                &acaps_core::mission::MissionError::Io { path: path.display().to_string(), message: e.to_string() },
+            )
+        })?;
+        let table: toml::Table = toml::from_str(&text).map_err(|e| {
+            py_errors::input_problem(py, &path.display().to_string(), "(file)", "", &format!("changed while being read: {e}"))
+        })?;
+        let base_dir = match path.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        Ok(Self { inner: Arc::new(inner), table, source_name: path.display().to_string(), base_dir })
+    }
+
+    /// Parses and validates mission TOML text.
+    ///
+    /// `base_dir` is where relative table paths resolve (default: the
+    /// current directory); `source_name` names the text in messages.
+    #[staticmethod]
+    #[pyo3(signature = (text, *, base_dir=None, source_name="<string>"))]
+    fn from_toml_str(py: Python<'_>, text: &str, base_dir: Option<PathBuf>, source_name: &str) -> PyResult<Self> {
+        let base_dir = base_dir.unwrap_or_else(|| PathBuf::from("."));
+        let inner = py
+            .detach(|| CoreMission::from_toml_str(text, source_name, &base_dir))
+            .map_err(|e| py_errors::mission_error(py, &e))?;
+        let table: toml::Table = toml::from_str(text)
+            .map_err(|e| py_errors::input_problem(py, source_name, "(text)", "", &format!("{e}")))?;
+        Ok(Self { inner: Arc::new(inner), table, source_name: source_name.to_string(), base_dir })
+    }
+
+    /// A mission from a dict with the keys of the TOML file, e.g.
+    /// `{"name": "x", "planet": {"preset": "mars"}, "vehicle": {...},
+    /// "entry": {...}}`. Keys whose value is None are left out.
+    ///
+    /// The dict is written as TOML and parsed by the core, so the checks
+    /// and messages are those of a file. `base_dir` is where relative table
+    /// paths resolve (default: the current directory).
+    #[staticmethod]
+    #[pyo3(signature = (data, *, base_dir=None))]
+    fn from_dict(py: Python<'_>, data: &Bound<'_, PyDict>, base_dir: Option<PathBuf>) -> PyResult<Self> {
+        let source_name = "<dict>".to_string();
+        let table = convert::dict_to_table(data, "")
+            .map_err(|u| py_errors::input_problem(py, &source_name, &u.field, &u.value, &u.message))?;
+        Self::from_table(py, table, source_name, base_dir.unwrap_or_else(|| PathBuf::from(".")), None)
+    }
+
+    /// A new mission with some tables changed, e.g.
+    /// `mission.replace(entry={"flight_path_angle_deg": -10.5},
+    /// simulation={"fidelity": 5})`.
+    ///
+    /// Each keyword is a table of the file (or `name`). A dict merges into
+    /// the table key by key (nested tables too); a value of None removes
+    /// the key (or the whole table), so `guidance={"bank_deg": None,
+    /// "schedule": [...]}` switches to a schedule. The result is validated
+    /// again by the core.
+    #[pyo3(signature = (**changes))]
+    fn replace(&self, py: Python<'_>, changes: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        let mut table = self.table.clone();
+        if let Some(changes) = changes {
+            convert::merge(&mut table, changes, "").map_err(|u| self.unwritable(py, u))?;
+        }
+        Self::from_table(py, table, self.source_name.clone(), self.base_dir.clone(), self.inner.source.clone())
+    }
+
+    /// The mission as a dict with the keys of the TOML file, as written
+    /// (keys left to their defaults are absent). `Mission.from_dict` of it
+    /// gives the same mission.
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        convert::table_to_py(py, &self.table)
+    }
+
+    /// The mission as TOML text (the keys as written).
+    fn to_toml(&self, py: Python<'_>) -> PyResult<String> {
+        toml::to_string(&self.table).map_err(|e| {
+            py_errors::input_problem(py, &self.source_name, "(mission)", "", &format!("cannot be written as TOML: {e}"))
+        })
+    }
+
+    /// Mission name.
+    #[getter]
+    fn name(&self) -> &str {
+        &self.inner.name
+    }
+
+    /// The file the mission was read from (None for a dict or text).
+    #[getter]
+    fn source(&self) -> Option<PathBuf> {
+        self.inner.source.clone()
+    }
+
+    /// The fidelity degree 1–5 (MODEL.md §7), or None for a custom model
+    /// combination.
+    #[getter]
+    fn fidelity(&self) -> Option<u8> {
+        self.inner.simulation.fidelity
+    }
+
+    /// The entry state in force: altitude_m, latitude_deg, longitude_deg,
+    /// speed_m_s (relative to the rotating planet), flight_path_angle_deg,
+    /// heading_deg (azimuth clockwise from north, in [0, 360)).
+    #[getter]
+    fn entry<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let e = &self.inner.entry;
+        dict_of(
+            py,
+            &[
+                ("altitude_m", f(py, e.altitude_m)),
+                ("latitude_deg", f(py, e.latitude_deg)),
+                ("longitude_deg", f(py, e.longitude_deg)),
+                ("speed_m_s", f(py, e.speed_m_s)),
+                ("flight_path_angle_deg", f(py, e.flight_path_angle_deg)),
+                ("heading_deg", f(py, e.heading_deg)),
+            ],
+        )
+    }
+
+    /// The planet in force (preset merged with the file): name, radius_m,
+    /// mu_m3_s2, rotation_rad_s, j2, j3.
+    #[getter]
+    fn planet<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let p = &self.inner.planet;
+        dict_of(
+            py,
+            &[
+                ("name", pyo3::types::PyString::new(py, &p.name).into_any()),
+                ("radius_m", f(py, p.radius_m)),
+                ("mu_m3_s2", f(py, p.mu_m3_s2)),
+                ("rotation_rad_s", f(py, p.rotation_rad_s)),
+                ("j2", f(py, p.j2)),
+                ("j3", f(py, p.j3)),
+            ],
+        )
+    }
+
+    /// The vehicle in force: mass_kg, area_m2, lift_to_drag,
+    /// ballistic_coefficient_kg_m2 (m / (C_D A)), nose_radius_m, isp_s.
+    #[getter]
+    fn vehicle<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let v = &self.inner.vehicle;
+        dict_of(
+            py,
+            &[
+                ("mass_kg", f(py, v.mass_kg)),
+                ("area_m2", f(py, v.area_m2)),
+                ("lift_to_drag", f(py, v.lift_to_drag())),
+                ("ballistic_coefficient_kg_m2", f(py, v.ballistic_coefficient_kg_m2())),
+                ("nose_radius_m", f(py, v.nose_radius_m)),
+                ("isp_s", f(py, v.isp_s)),
+            ],
+        )
+    }
+
+    /// The simulation settings in force: models (in words), duration_s,
+    /// interface_altitude_m, output_step_s, rtol, local_mean_solar_time_h.
+    #[getter]
+    fn simulation<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let s = &self.inner.simulation;
+        dict_of(
+            py,
+            &[
+                ("models", pyo3::types::PyString::new(py, &s.models.describe()).into_any()),
+                ("duration_s", f(py, s.duration_s)),
+                ("interface_altitude_m", f(py, s.interface_altitude_m)),
+                ("output_step_s", f(py, s.output_step_s)),
+                ("rtol", f(py, s.rtol)),
+                ("local_mean_solar_time_h", f(py, s.local_mean_solar_time_h)),
+            ],
+        )
+    }
+
+    /// The guidance in words ("constant: bank 0 deg, ..." or "schedule of N nodes").
+    #[getter]
+    fn guidance(&self) -> String {
+        match &self.inner.guidance {
+            GuidanceSpec::Constant(c) => format!(
+                "constant: bank {} deg, alpha {} deg, thrust {} N",
+                c.bank_rad.to_degrees(),
+                c.alpha_rad.to_degrees(),
+                c.thrust_n
+            ),
+            GuidanceSpec::Schedule(s) => format!("schedule of {} nodes", s.nodes().len()),
+        }
+    }
+
+    fn __repr__(&self) -> String {
+        format!("Mission({})", self.describe())
+    }
+
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        match other.cast::<PyMission>() {
+            Ok(o) => *self.inner == *o.get().inner,
+            Err(_) => false,
+        }
+    }
+
+    fn __hash__(&self) -> PyResult<isize> {
+        Err(pyo3::exceptions::PyTypeError::new_err("unhashable type: 'Mission'"))
+    }
+
+    /// Pickling (e.g. for multiprocessing): the table as TOML text, the
+    /// name used in messages and the base directory.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String, String, PathBuf, Option<PathBuf>))> {
+        let py = slf.py();
+        let me = slf.get();
+        let text = me.to_toml(py)?;
+        let rebuild = py.import("acaps._acaps")?.getattr("_mission_from_state")?;
+        Ok((rebuild, (text, me.source_name.clone(), me.base_dir.clone(), me.inner.source.clone())))
+    }
+
+    fn _repr_html_(&self) -> String {
+        let m = &*self.inner;
+        let e = &m.entry;
+        let rows = vec![
+            ("planet", m.planet.name.clone()),
+            ("models", m.simulation.models.describe()),
+            ("entry altitude", format!("{:.1} km", e.altitude_m / 1e3)),
+            ("entry point", format!("{:.3}° lat, {:.3}° E", e.latitude_deg, e.longitude_deg)),
+            ("entry speed (relative)", format!("{:.1} m/s", e.speed_m_s)),
+            ("flight-path angle", format!("{:.3}°", e.flight_path_angle_deg)),
+            ("heading (azimuth)", format!("{:.2}°", e.heading_deg)),
+            ("vehicle", format!("{} kg, {} m², L/D {:.3}, β {:.1} kg/m²", m.vehicle.mass_kg, m.vehicle.area_m2, m.vehicle.lift_to_drag(), m.vehicle.ballistic_coefficient_kg_m2())),
+            ("guidance", self.guidance()),
+            ("duration", format!("{} s", m.simulation.duration_s)),
+            ("local mean solar time", format!("{:.2} h", m.simulation.local_mean_solar_time_h)),
+        ];
+        html::table(&format!("Mission {}", m.name), &rows)
+    }
+}
+
+/// Rebuilds a pickled mission (see `Mission.__reduce__`).
+#[pyfunction]
+pub fn _mission_from_state(
+    py: Python<'_>,
+    text: &str,
+    source_name: String,
+    base_dir: PathBuf,
+    source: Option<PathBuf>,
+) -> PyResult<PyMission> {
+    let table: toml::Table =
+        toml::from_str(text).map_err(|e| py_errors::input_problem(py, &source_name, "(pickle)", "", &format!("{e}")))?;
+    PyMission::from_table(py, table, source_name, base_dir, source)
+}

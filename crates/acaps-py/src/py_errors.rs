@@ -1,0 +1,101 @@
+//! The Python exceptions of acaps and the one place where core errors become
+//! them (CONVENTIONS.md: errors become Python exceptions only here).
+//!
+//! ```text
+//! ValueError
+//! └── acaps.AcapsError
+//!     ├── acaps.MissionError      a mission that cannot be loaded or is invalid
+//!     └── acaps.SimulationError   a valid mission whose flight failed
+//! ```
+//!
+//! The message is the core's `Display` text, unchanged. A `MissionError`
+//! from an invalid mission also carries `problems`: a list of
+//! `{"field", "value", "message"}` dicts, one per problem, in the core's order.
+
+use acaps_core::mission::MissionError as CoreMissionError;
+use acaps_core::simulate::SimulationError as CoreSimulationError;
+use pyo3::create_exception;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+
+create_exception!(
+    acaps,
+    AcapsError,
+    PyValueError,
+    "Base class of every acaps error (a ValueError)."
+);
+create_exception!(
+    acaps,
+    MissionError,
+    AcapsError,
+    "A mission that cannot be read or is invalid.\n\nThe message lists every problem with the field, the value as written and what is allowed (the core's text). `problems` is a list of dicts {\"field\", \"value\", \"message\"}, empty for syntax and I/O errors."
+);
+create_exception!(
+    acaps,
+    SimulationError,
+    AcapsError,
+    "A valid mission whose flight could not be completed: a singular state (pole, vertical flight, zero speed), leaving the atmosphere table's range, or an integrator failure. The message is the core's."
+);
+
+/// A Python `MissionError` from the core's, with its `problems` attribute.
+pub fn mission_error(py: Python<'_>, e: &CoreMissionError) -> PyErr {
+    mission_error_prefixed(py, e, "")
+}
+
+fn mission_error_prefixed(py: Python<'_>, e: &CoreMissionError, prefix: &str) -> PyErr {
+    let err = MissionError::new_err(format!("{prefix}{e}"));
+    let problems = PyList::empty(py);
+    if let CoreMissionError::Invalid { problems: list, .. } = e {
+        for p in list {
+            let d = PyDict::new(py);
+            // Setting items on a fresh dict cannot fail short of memory
+            // exhaustion; if it does, the exception still has its message.
+            let _ = d.set_item("field", &p.field);
+            let _ = d.set_item("value", &p.value);
+            let _ = d.set_item("message", &p.message);
+            let _ = problems.append(d);
+        }
+    }
+    let _ = err.value(py).setattr("problems", problems);
+    err
+}
+
+/// A Python exception from a core simulation error: `MissionError` when the
+/// mission was the problem, `SimulationError` otherwise.
+pub fn simulation_error(py: Python<'_>, e: &CoreSimulationError) -> PyErr {
+    simulation_error_prefixed(py, e, "")
+}
+
+/// As [`simulation_error`], with `prefix` before the core's message (batch
+/// runs say which item failed) and `index` set when given.
+pub fn simulation_error_prefixed(py: Python<'_>, e: &CoreSimulationError, prefix: &str) -> PyErr {
+    match e {
+        CoreSimulationError::Mission(m) => mission_error_prefixed(py, m, prefix),
+        other => SimulationError::new_err(format!("{prefix}{other}")),
+    }
+}
+
+/// A `MissionError` with one problem the Python layer found before the core
+/// could see the input (a value that cannot be written as TOML), in the
+/// core's format: `source: 1 problem(s):\n  - field = value: message`.
+pub fn input_problem(py: Python<'_>, source_name: &str, field: &str, value: &str, message: &str) -> PyErr {
+    let core = CoreMissionError::Invalid {
+        source_name: source_name.to_string(),
+        problems: vec![acaps_core::mission::Problem {
+            field: field.to_string(),
+            value: value.to_string(),
+            message: message.to_string(),
+        }],
+    };
+    mission_error(py, &core)
+}
+
+/// Registers the exception classes on the module.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add("AcapsError", py.get_type::<AcapsError>())?;
+    m.add("MissionError", py.get_type::<MissionError>())?;
+    m.add("SimulationError", py.get_type::<SimulationError>())?;
+    Ok(())
+}

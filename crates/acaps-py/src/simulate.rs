@@ -1,0 +1,174 @@
+//! `acaps.simulate`, `acaps.simulate_batch`, `acaps.sweep_flight_path_angle`.
+//!
+//! The flights run in the core with the GIL released; batches run in
+//! parallel on rayon's pool and come back in input order.
+
+use acaps_core::mission::Mission as CoreMission;
+use acaps_core::simulate::{simulate_with_options, SimulateOptions, SimulationError, Trajectory};
+use pyo3::prelude::*;
+use pyo3::types::PyList;
+use rayon::prelude::*;
+
+use crate::mission::PyMission;
+use crate::py_errors;
+use crate::trajectory::PyTrajectory;
+
+/// The options of every simulate function, checked.
+pub(crate) fn options(periapsis_altitude_m: Option<f64>, samples: bool, mission: &CoreMission) -> PyResult<SimulateOptions> {
+    if let Some(h) = periapsis_altitude_m {
+        if !h.is_finite() || h <= -mission.planet.radius_m {
+            return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                "periapsis_altitude_m = {h}: must be a finite altitude above the planet's centre (> {} m)",
+                -mission.planet.radius_m
+            )));
+        }
+    }
+    Ok(SimulateOptions { samples, periapsis_altitude_m })
+}
+
+/// Flies `mission` and returns its `Trajectory`.
+///
+/// `periapsis_altitude_m` is the target periapsis of the apoapsis burn
+/// after exit (default: the apoapsis altitude, i.e. circularise);
+/// `samples=False` skips the sampled outputs and the sampled post-exit
+/// orbit (summary only: the fast path for searches). The GIL is released
+/// while the core flies.
+///
+/// Raises `acaps.SimulationError` if the flight cannot be completed (a
+/// singular state, leaving the atmosphere table, an integrator failure).
+#[pyfunction]
+#[pyo3(signature = (mission, *, periapsis_altitude_m=None, samples=true))]
+pub fn simulate(py: Python<'_>, mission: Py<PyMission>, periapsis_altitude_m: Option<f64>, samples: bool) -> PyResult<PyTrajectory> {
+    let core = std::sync::Arc::clone(&mission.get().inner);
+    let opts = options(periapsis_altitude_m, samples, &core)?;
+    let trajectory = py
+        .detach(|| simulate_with_options(&core, &opts))
+        .map_err(|e| py_errors::simulation_error(py, &e))?;
+    Ok(PyTrajectory::new(trajectory, mission))
+}
+
+/// Runs the flights on rayon (the global pool, or one of `threads`
+/// threads) with the GIL released; results in input order.
+fn run_parallel(
+    py: Python<'_>,
+    missions: &[std::sync::Arc<CoreMission>],
+    opts: &[SimulateOptions],
+    threads: Option<usize>,
+) -> PyResult<Vec<Result<Trajectory, SimulationError>>> {
+    let fly = || -> Vec<Result<Trajectory, SimulationError>> {
+        missions.par_iter().zip(opts.par_iter()).map(|(m, o)| simulate_with_options(m, o)).collect()
+    };
+    match threads {
+        None => Ok(py.detach(fly)),
+        Some(0) => Err(pyo3::exceptions::PyValueError::new_err("threads = 0: must be at least 1 (or None for all cores)")),
+        Some(n) => {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(format!("cannot start {n} threads: {e}")))?;
+            Ok(py.detach(|| pool.install(fly)))
+        }
+    }
+}
+
+/// Turns batch results into a Python list: trajectories, and for failures
+/// either the first error raised (`on_error="raise"`) or the exception
+/// object in place (`on_error="return"`).
+fn collect<'py>(
+    py: Python<'py>,
+    results: Vec<Result<Trajectory, SimulationError>>,
+    missions: Vec<Py<PyMission>>,
+    on_error: &str,
+) -> PyResult<Bound<'py, PyList>> {
+    let list = PyList::empty(py);
+    for (i, (r, m)) in results.into_iter().zip(missions).enumerate() {
+        match r {
+            Ok(t) => list.append(Py::new(py, PyTrajectory::new(t, m))?)?,
+            Err(e) => {
+                let err = py_errors::simulation_error_prefixed(py, &e, &format!("item {i}: "));
+                let _ = err.value(py).setattr("index", i);
+                if on_error == "raise" {
+                    return Err(err);
+                }
+                list.append(err.value(py))?;
+            }
+        }
+    }
+    Ok(list)
+}
+
+fn check_on_error(on_error: &str) -> PyResult<()> {
+    match on_error {
+        "raise" | "return" => Ok(()),
+        other => Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "on_error = {other:?}: must be \"raise\" (raise the first failure, in input order) or \"return\" (put the exception in the list)"
+        ))),
+    }
+}
+
+/// Flies many missions in parallel (rayon) and returns their trajectories
+/// in input order, equal to flying them one by one with `simulate`.
+///
+/// `threads`: number of worker threads (default: all cores, or
+/// `RAYON_NUM_THREADS`). `on_error="raise"` raises the first failure in
+/// input order (its message starts with `item <i>:` and the exception has
+/// `index`); `"return"` puts the exception object in the list instead.
+/// The GIL is released while the flights run.
+#[pyfunction]
+#[pyo3(signature = (missions, *, periapsis_altitude_m=None, samples=true, threads=None, on_error="raise"))]
+pub fn simulate_batch<'py>(
+    py: Python<'py>,
+    missions: Vec<Py<PyMission>>,
+    periapsis_altitude_m: Option<f64>,
+    samples: bool,
+    threads: Option<usize>,
+    on_error: &str,
+) -> PyResult<Bound<'py, PyList>> {
+    check_on_error(on_error)?;
+    let cores: Vec<_> = missions.iter().map(|m| std::sync::Arc::clone(&m.get().inner)).collect();
+    let opts = cores.iter().map(|m| options(periapsis_altitude_m, samples, m)).collect::<PyResult<Vec<_>>>()?;
+    let results = run_parallel(py, &cores, &opts, threads)?;
+    collect(py, results, missions, on_error)
+}
+
+/// Flies `mission` at every entry flight-path angle of
+/// `flight_path_angles_deg` (deg, negative descending) in parallel and
+/// returns the trajectories in input order. Each trajectory's `mission` is
+/// the mission with that angle. Other arguments as `simulate_batch`.
+///
+/// An angle outside (−90, 90) raises `acaps.MissionError` naming it before
+/// anything is flown.
+#[pyfunction]
+#[pyo3(signature = (mission, flight_path_angles_deg, *, periapsis_altitude_m=None, samples=true, threads=None, on_error="raise"))]
+#[allow(clippy::too_many_arguments)]
+pub fn sweep_flight_path_angle<'py>(
+    py: Python<'py>,
+    mission: &Bound<'py, PyMission>,
+    flight_path_angles_deg: Vec<f64>,
+    periapsis_altitude_m: Option<f64>,
+    samples: bool,
+    threads: Option<usize>,
+    on_error: &str,
+) -> PyResult<Bound<'py, PyList>> {
+    check_on_error(on_error)?;
+    let base = mission.get();
+    let mut cores = Vec::with_capacity(flight_path_angles_deg.len());
+    let mut missions = Vec::with_capacity(flight_path_angles_deg.len());
+    for (i, &gamma) in flight_path_angles_deg.iter().enumerate() {
+        let mut core = CoreMission::clone(&base.inner);
+        core.entry.flight_path_angle_deg = gamma;
+        core.validate()
+            .map_err(|e| py_errors::simulation_error_prefixed(py, &SimulationError::Mission(e), &format!("flight_path_angles_deg[{i}]: ")))?;
+        let mut table = base.table().clone();
+        let entry = table.entry("entry").or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        if let toml::Value::Table(t) = entry {
+            t.insert("flight_path_angle_deg".into(), toml::Value::Float(gamma));
+        }
+        let m = base.with_core(core, table);
+        cores.push(std::sync::Arc::clone(&m.inner));
+        missions.push(Py::new(py, m)?);
+    }
+    let opts = cores.iter().map(|m| options(periapsis_altitude_m, samples, m)).collect::<PyResult<Vec<_>>>()?;
+    let results = run_parallel(py, &cores, &opts, threads)?;
+    collect(py, results, missions, on_error)
+}
