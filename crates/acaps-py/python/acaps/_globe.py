@@ -1,2 +1,297 @@
-def globe(*a, **k):
-    raise NotImplementedError
+"""The 3-D globe (plotly): the planet to scale, the trajectory over it, the
+orbit after exit, day and night, and an animation of the flight.
+
+Needs plotly (``pip install acaps[plot]``).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Optional, Sequence
+
+import numpy as np
+
+__all__ = ["globe", "subsolar_point"]
+
+#: Colours of successive trajectories (plotly's qualitative "Plotly" set).
+_COLOURS = ["#636EFA", "#00CC96", "#AB63FA", "#FFA15A", "#19D3F3", "#FF6692", "#B6E880", "#FF97FF", "#FECB52"]
+
+#: Surface colours from night (0) to full day (1): a dark and a lit
+#: butterscotch, a plain Mars-like tint (no surface map is shipped).
+_SURFACE = [[0.0, "#1b1410"], [0.15, "#3a2618"], [0.5, "#9c5a33"], [1.0, "#e8a36a"]]
+
+
+def subsolar_point(entry_longitude_deg: float, local_mean_solar_time_h: float,
+                   subsolar_latitude_deg: float = 0.0) -> tuple:
+    """The sub-solar point (latitude, east longitude in [0, 360), deg) at
+    entry, from the local mean solar time at the entry point.
+
+    Local solar time advances 15° of longitude per hour toward the east, so
+    the Sun is overhead at the longitude where it is noon:
+    ``λ_sun = λ_entry + 15° · (12 − LMST)``. At LMST 12 the Sun is over the
+    entry meridian; at LMST 17 it is 75° west of it (afternoon).
+
+    The latitude is the Sun's declination, which depends on the season
+    (the planet's obliquity and the solar longitude Ls), and a mission gives
+    no date: it defaults to 0° (equinox, also the year's mean), and is a
+    parameter for a known season (Mars: within ±25.19°).
+    """
+    lon = (entry_longitude_deg + 15.0 * (12.0 - local_mean_solar_time_h)) % 360.0
+    return float(subsolar_latitude_deg), float(lon)
+
+
+def _xyz(radius: np.ndarray, lat_deg: np.ndarray, lon_deg: np.ndarray) -> tuple:
+    lat, lon = np.radians(lat_deg), np.radians(lon_deg)
+    c = np.cos(lat)
+    return radius * c * np.cos(lon), radius * c * np.sin(lon), radius * np.sin(lat)
+
+
+def _unit(lat_deg: float, lon_deg: float) -> np.ndarray:
+    return np.array(_xyz(np.float64(1.0), np.float64(lat_deg), np.float64(lon_deg)))
+
+
+def _interp_position(t, time_s: float) -> tuple:
+    """Latitude, longitude and altitude at `time_s` by linear interpolation
+    between the samples (longitude unwrapped first)."""
+    time = t.time_s
+    lon = np.degrees(np.unwrap(np.radians(t.longitude_deg)))
+    return (float(np.interp(time_s, time, t.latitude_deg)),
+            float(np.interp(time_s, time, lon)) % 360.0,
+            float(np.interp(time_s, time, t.altitude_m)))
+
+
+def _trajectories(trajectories) -> list:
+    items = list(trajectories) if isinstance(trajectories, (list, tuple)) else [trajectories]
+    if not items:
+        raise ValueError("no trajectory to draw")
+    for t in items:
+        if not hasattr(t, "altitude_m") or not hasattr(t, "orbit_samples"):
+            raise TypeError(f"expected acaps.Trajectory, got {type(t).__name__}")
+        if len(t) == 0:
+            raise ValueError("a trajectory without samples (simulated with samples=False) cannot be drawn")
+    return items
+
+
+def globe(trajectories, *, exaggeration: float = 1.0, orbit: bool = True, animate: bool = True,
+          frames: int = 100, labels: Optional[Sequence[str]] = None,
+          local_mean_solar_time_h: Optional[float] = None, subsolar_latitude_deg: float = 0.0,
+          grid_step_deg: float = 30.0, title: Optional[str] = None):
+    """A plotly 3-D figure of one trajectory or a list of them over the planet.
+
+    - The planet is a sphere of the mission's reference radius, to scale
+      (the scene's axes are in km, equal aspect), with a latitude/longitude
+      grid every `grid_step_deg` degrees (the equator and prime meridian
+      drawn stronger).
+    - Each trajectory is drawn in planet-fixed coordinates at radius
+      ``R + exaggeration · altitude`` (`exaggeration` > 1 makes the
+      atmospheric pass visible; 1 is to scale; it applies to the orbit too,
+      so the picture stays consistent).
+    - `orbit`: the post-exit conic (``Trajectory.orbit_samples``: one
+      period, planet-fixed, so it drifts west as the planet turns).
+    - Day and night: the surface is shaded by the cosine of the solar zenith
+      angle, the Sun at the sub-solar point of :func:`subsolar_point` from
+      the local mean solar time at the entry point (the mission's
+      ``local_mean_solar_time_h`` unless given) and `subsolar_latitude_deg`
+      (default 0°, equinox: a mission carries no season). The lighting is
+      that of the entry time (the Sun moves 15° per planet hour).
+    - Markers at entry, minimum altitude, peak heat rate and exit (or the
+      final state), with their values on hover.
+    - `animate`: a marker per trajectory moves along it in `frames` steps of
+      equal time, with Play/Pause buttons and a time slider.
+
+    Rotate and zoom with the mouse. ``fig.write_html(path)`` writes a
+    self-contained page (plotly.js inlined, no network needed).
+    """
+    import plotly.graph_objects as go
+
+    items = _trajectories(trajectories)
+    if not (exaggeration > 0 and math.isfinite(exaggeration)):
+        raise ValueError(f"exaggeration = {exaggeration}: must be a finite number > 0")
+    if frames < 2:
+        raise ValueError(f"frames = {frames}: must be at least 2")
+    if labels is None:
+        names = [t.mission.name for t in items]
+        labels = names if len(set(names)) == len(names) else [
+            f"γ {t.mission.entry['flight_path_angle_deg']:.3f}°" for t in items]
+    labels = list(labels)
+    if len(labels) != len(items):
+        raise ValueError(f"{len(labels)} labels for {len(items)} trajectories")
+
+    first = items[0].mission
+    radius_km = first.planet["radius_m"] / 1e3
+    entry = first.entry
+    lmst = first.simulation["local_mean_solar_time_h"] if local_mean_solar_time_h is None else local_mean_solar_time_h
+    sun_lat, sun_lon = subsolar_point(entry["longitude_deg"], lmst, subsolar_latitude_deg)
+    sun = _unit(sun_lat, sun_lon)
+
+    data = []
+    # Planet: a lat/lon mesh, shaded by cos(solar zenith angle).
+    lat = np.linspace(-90.0, 90.0, 91)
+    lon = np.linspace(0.0, 360.0, 181)
+    lon_g, lat_g = np.meshgrid(lon, lat)
+    xs, ys, zs = _xyz(radius_km, lat_g, lon_g)
+    cos_zenith = (xs * sun[0] + ys * sun[1] + zs * sun[2]) / radius_km
+    # A soft terminator: twilight over ~6° of zenith angle either side.
+    light = np.clip(0.5 + cos_zenith / (2 * math.sin(math.radians(6.0))), 0.0, 1.0) * 0.35 + np.clip(cos_zenith, 0.0, 1.0) * 0.65
+    data.append(go.Surface(
+        x=xs, y=ys, z=zs, surfacecolor=light, cmin=0.0, cmax=1.0, colorscale=_SURFACE, showscale=False,
+        lighting=dict(ambient=1.0, diffuse=0.0, specular=0.0, roughness=1.0, fresnel=0.0),
+        hoverinfo="skip", name=first.planet["name"], showlegend=False,
+    ))
+    # Latitude/longitude grid just above the surface.
+    r_grid = radius_km * 1.002
+    gx, gy, gz = [], [], []
+    strong_x, strong_y, strong_z = [], [], []
+    step = float(grid_step_deg)
+    for la in np.arange(-90.0 + step, 90.0, step):
+        x, y, z = _xyz(r_grid, np.full(181, la), np.linspace(0, 360, 181))
+        target = (strong_x, strong_y, strong_z) if abs(la) < 1e-9 else (gx, gy, gz)
+        for arr, v in zip(target, (x, y, z)):
+            arr.extend(v.tolist() + [None])
+    for lo in np.arange(0.0, 360.0, step):
+        x, y, z = _xyz(r_grid, np.linspace(-90, 90, 91), np.full(91, lo))
+        target = (strong_x, strong_y, strong_z) if abs(lo) < 1e-9 else (gx, gy, gz)
+        for arr, v in zip(target, (x, y, z)):
+            arr.extend(v.tolist() + [None])
+    data.append(go.Scatter3d(x=gx, y=gy, z=gz, mode="lines", line=dict(color="rgba(255,255,255,0.25)", width=1),
+                             hoverinfo="skip", name=f"grid {step:g}°", showlegend=False))
+    data.append(go.Scatter3d(x=strong_x, y=strong_y, z=strong_z, mode="lines",
+                             line=dict(color="rgba(255,255,255,0.55)", width=2),
+                             hoverinfo="skip", name="equator, prime meridian", showlegend=False))
+    # The sub-solar point.
+    sx, sy, sz = _xyz(radius_km * 1.01, np.float64(sun_lat), np.float64(sun_lon))
+    data.append(go.Scatter3d(x=[sx], y=[sy], z=[sz], mode="markers", marker=dict(size=6, color="#FFD700", symbol="circle"),
+                             name=f"sub-solar point ({sun_lat:.1f}°, {sun_lon:.1f}° E)",
+                             hovertemplate=f"sub-solar point<br>LMST at entry {lmst:.2f} h<br>{sun_lat:.2f}°, {sun_lon:.2f}° E<extra></extra>"))
+
+    interface_km = first.simulation["interface_altitude_m"] / 1e3
+
+    def radial(alt_m):
+        # The atmosphere (below the interface) is stretched by
+        # `exaggeration`; above it distances are true, so the orbit keeps
+        # its shape and the mapping stays continuous and monotonic.
+        h = np.asarray(alt_m, dtype=float) / 1e3
+        return radius_km + np.where(h <= interface_km, exaggeration * h, exaggeration * interface_km + (h - interface_km))
+
+    vehicle_traces = []
+    centroid = np.zeros(3)
+    for k, (t, label) in enumerate(zip(items, labels)):
+        colour = _COLOURS[k % len(_COLOURS)]
+        x, y, z = _xyz(radial(t.altitude_m), t.latitude_deg, t.longitude_deg)
+        centroid += np.array([x.mean(), y.mean(), z.mean()])
+        hover = [f"t {tt:.1f} s<br>h {h / 1e3:.2f} km<br>v {v:.1f} m/s<br>q̇ {q:.2f} W/cm²"
+                 for tt, h, v, q in zip(t.time_s, t.altitude_m, t.speed_m_s, t.heat_rate_w_cm2)]
+        data.append(go.Scatter3d(x=x, y=y, z=z, mode="lines", line=dict(color=colour, width=5), name=label,
+                                 text=hover, hovertemplate="%{text}<extra>" + label + "</extra>", legendgroup=f"t{k}"))
+        samples = t.orbit_samples
+        if orbit and samples is not None:
+            ox, oy, oz = _xyz(radial(samples["altitude_m"]), samples["latitude_deg"], samples["longitude_deg"])
+            o = t.orbit
+            what = f"orbit after exit ({o['type']}"
+            if o.get("apoapsis_altitude_m") is not None:
+                what += f", apoapsis {o['apoapsis_altitude_m'] / 1e3:.0f} km"
+            what += ")"
+            data.append(go.Scatter3d(x=ox, y=oy, z=oz, mode="lines", line=dict(color=colour, width=2, dash="dash"),
+                                     name=what if len(items) == 1 else f"{label}: {what}", hoverinfo="skip",
+                                     legendgroup=f"t{k}"))
+        s = t.summary
+        final_name = "exit" if s["termination"] == "atmospheric_exit" else s["termination"].replace("_", " ")
+        events = [
+            ("entry", 0.0, "diamond", "#2ca02c"),
+            ("minimum altitude", s["time_of_min_altitude_s"], "circle", "#1f77b4"),
+            ("peak heat rate", s["time_of_max_heat_rate_s"], "square", "#d62728"),
+            (final_name, float(t.time_s[-1]), "diamond-open", "#9467bd"),
+        ]
+        ex, ey, ez, etext, esym, ecol = [], [], [], [], [], []
+        for name, when, symbol, c in events:
+            la, lo, h = _interp_position(t, when)
+            if name == "minimum altitude":
+                h = s["min_altitude_m"]
+            px, py, pz = _xyz(radial(h), np.float64(la), np.float64(lo))
+            ex.append(float(px)); ey.append(float(py)); ez.append(float(pz))
+            esym.append(symbol); ecol.append(c)
+            etext.append(f"{name}<br>t {when:.1f} s<br>h {h / 1e3:.2f} km<br>{la:.3f}°, {lo:.3f}° E")
+        data.append(go.Scatter3d(x=ex, y=ey, z=ez, mode="markers", text=etext,
+                                 hovertemplate="%{text}<extra>" + label + "</extra>",
+                                 marker=dict(size=5, color=ecol, symbol=esym, line=dict(color="white", width=1)),
+                                 name=f"{label}: entry, min. altitude, peak heating, {final_name}"
+                                 if len(items) > 1 else f"entry · min. altitude · peak heating · {final_name}",
+                                 legendgroup=f"t{k}"))
+        vehicle_traces.append(len(data))
+        data.append(go.Scatter3d(x=[float(x[0])], y=[float(y[0])], z=[float(z[0])], mode="markers",
+                                 marker=dict(size=7, color=colour, line=dict(color="white", width=2)),
+                                 name=f"{label}: vehicle", showlegend=False, hoverinfo="skip"))
+
+    fig = go.Figure(data=data)
+    # A cube centred on the planet holding everything drawn, so the planet
+    # stays in the middle of the scene; the camera looks from outside above
+    # the mean position of the trajectories, far enough to see the planet.
+    extent = max(radius_km, *(float(np.max(radial(t.altitude_m))) for t in items))
+    if orbit:
+        for t in items:
+            if t.orbit_samples is not None:
+                extent = max(extent, float(np.max(radial(t.orbit_samples["altitude_m"]))))
+    extent *= 1.02
+    # The camera looks at the mean position of the trajectories from the
+    # side of the ground track (40° off the local vertical), so that the dip
+    # into the atmosphere shows against the limb. Scene coordinates span
+    # [-0.5, 0.5] across the cube: 2.1 R/extent puts the eye ~4.2 planet
+    # radii from the centre; 1.1 shows the whole cube (a large orbit).
+    look = centroid / max(np.linalg.norm(centroid), 1e-9)
+    t0 = items[0]
+    a = np.array(_xyz(np.float64(1.0), np.float64(t0.latitude_deg[0]), np.float64(t0.longitude_deg[0])))
+    b = np.array(_xyz(np.float64(1.0), np.float64(t0.latitude_deg[-1]), np.float64(t0.longitude_deg[-1])))
+    side = np.cross(look, b - a)
+    if np.linalg.norm(side) < 1e-9:
+        side = np.cross(look, [0.0, 0.0, 1.0]) if abs(look[2]) < 0.99 else np.array([1.0, 0.0, 0.0])
+    side /= np.linalg.norm(side)
+    off = math.radians(40.0)
+    direction = math.cos(off) * look + math.sin(off) * side
+    # Aim halfway between the planet's centre and the trajectories.
+    centre = 0.5 * (0.5 * np.linalg.norm(centroid) / len(items) / extent) * look
+    eye = centre + direction * max(2.1 * radius_km / extent, 1.1)
+    axis = dict(visible=False, showbackground=False)
+    fig.update_layout(
+        title=title if title is not None else (f"{items[0].mission.name}" if len(items) == 1 else "Trajectories"),
+        template="plotly_dark",
+        paper_bgcolor="#0b0b14",
+        scene=dict(xaxis=dict(axis, range=[-extent, extent]), yaxis=dict(axis, range=[-extent, extent]),
+                   zaxis=dict(axis, range=[-extent, extent]), aspectmode="cube",
+                   camera=dict(eye=dict(x=float(eye[0]), y=float(eye[1]), z=float(eye[2])),
+                               center=dict(x=float(centre[0]), y=float(centre[1]), z=float(centre[2])),
+                               up=dict(x=0, y=0, z=1))),
+        legend=dict(x=0.01, y=0.99, bgcolor="rgba(0,0,0,0.4)", font=dict(size=11)),
+        margin=dict(l=0, r=0, t=40, b=0),
+        annotations=[dict(text=f"altitudes below the interface ×{exaggeration:g} · Sun at LMST {lmst:.2f} h at entry · axes in km",
+                          x=0.99, y=0.01, xref="paper", yref="paper", xanchor="right", yanchor="bottom",
+                          showarrow=False, font=dict(size=11, color="#bbbbbb"))],
+    )
+
+    if animate:
+        t_end = max(float(t.time_s[-1]) for t in items)
+        times = np.linspace(0.0, t_end, frames)
+        frame_list = []
+        for i, when in enumerate(times):
+            traces = []
+            for t in items:
+                la, lo, h = _interp_position(t, min(when, float(t.time_s[-1])))
+                px, py, pz = _xyz(radial(h), np.float64(la), np.float64(lo))
+                traces.append(go.Scatter3d(x=[float(px)], y=[float(py)], z=[float(pz)]))
+            frame_list.append(go.Frame(data=traces, traces=vehicle_traces, name=f"f{i}"))
+        fig.frames = frame_list
+        play = dict(label="▶ Play", method="animate",
+                    args=[None, dict(frame=dict(duration=60, redraw=True), fromcurrent=True, transition=dict(duration=0))])
+        pause = dict(label="❚❚ Pause", method="animate",
+                     args=[[None], dict(frame=dict(duration=0, redraw=False), mode="immediate", transition=dict(duration=0))])
+        fig.update_layout(
+            updatemenus=[dict(type="buttons", direction="left", x=0.01, y=0.06, xanchor="left", yanchor="bottom",
+                              buttons=[play, pause], pad=dict(r=10, t=10), showactive=False)],
+            sliders=[dict(active=0, x=0.18, y=0.02, len=0.6, xanchor="left", yanchor="bottom",
+                          currentvalue=dict(prefix="time since entry: ", suffix=" s", font=dict(size=12)),
+                          pad=dict(t=10, b=10),
+                          steps=[dict(method="animate", label=f"{when:.0f}",
+                                      args=[[f"f{i}"], dict(mode="immediate", frame=dict(duration=0, redraw=True),
+                                                                  transition=dict(duration=0))])
+                                 for i, when in enumerate(times)])],
+        )
+    return fig

@@ -1,0 +1,257 @@
+"""matplotlib views of acaps results, one function per ACAPS post-flight view.
+
+Every function takes a :class:`acaps.Trajectory` (or a list of them, which
+are overlaid with a legend) or a design result, and returns the
+:class:`matplotlib.figure.Figure` (created with ``pyplot``, so
+``plt.show()`` and Jupyter display it; save it with ``fig.savefig``)::
+
+    fig = acaps.plot.state(t)
+    fig.savefig("state.png", dpi=150)
+
+- :func:`state`: altitude (minimum annotated), latitude, longitude; speed
+  (ΔV annotated), flight-path angle, heading.
+- :func:`heating`: stagnation heat rate (peak annotated) and heat load.
+- :func:`g_load`: tangential, normal, binormal and magnitude (maximum
+  annotated).
+- :func:`controls`: thrust, angle of attack, bank.
+- :func:`corridor`: altitude against time of the four bound trajectories of
+  :func:`acaps.corridor`.
+- :func:`compare`: the two trajectories of :func:`acaps.compare`, six panels.
+
+Needs matplotlib (``pip install acaps[plot]``).
+"""
+
+from __future__ import annotations
+
+from typing import Iterable, Optional, Sequence, Union
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+__all__ = ["state", "heating", "g_load", "controls", "corridor", "compare"]
+
+#: Annotation box style shared by every view.
+_BOX = dict(boxstyle="round,pad=0.3", fc="white", ec="0.6", alpha=0.9)
+
+
+def _trajectories(trajectories) -> list:
+    if isinstance(trajectories, (list, tuple)):
+        items = list(trajectories)
+    else:
+        items = [trajectories]
+    if not items:
+        raise ValueError("no trajectory to plot")
+    for t in items:
+        if not hasattr(t, "altitude_m") or not hasattr(t, "summary"):
+            raise TypeError(f"expected acaps.Trajectory, got {type(t).__name__}")
+    return items
+
+
+def _labels(items: list, labels: Optional[Sequence[str]]) -> list:
+    if labels is not None:
+        labels = list(labels)
+        if len(labels) != len(items):
+            raise ValueError(f"{len(labels)} labels for {len(items)} trajectories")
+        return labels
+    names = [t.mission.name for t in items]
+    if len(set(names)) == len(names):
+        return names
+    # Same mission several times (a sweep): tell them apart by entry angle.
+    return [f"γ {t.mission.entry['flight_path_angle_deg']:.3f}°" for t in items]
+
+
+def _figure(nrows: int, ncols: int, title: Optional[str], size) -> tuple:
+    fig, axes = plt.subplots(nrows, ncols, figsize=size, sharex=True, layout="constrained", squeeze=False)
+    if title:
+        fig.suptitle(title)
+    return fig, axes
+
+
+def _title(items: list, what: str, title: Optional[str]) -> str:
+    if title is not None:
+        return title
+    if len(items) == 1:
+        return f"{what}: {items[0].mission.name}"
+    return what
+
+
+def _finish(fig, axes, items: list, labels: list) -> None:
+    for ax in np.ravel(axes):
+        ax.grid(True, alpha=0.3)
+    for ax in np.asarray(axes)[-1]:
+        ax.set_xlabel("time since entry (s)")
+    if len(items) > 1:
+        handles, names = np.ravel(axes)[0].get_legend_handles_labels()
+        fig.legend(handles, names, loc="outside lower center", ncols=min(len(items), 4), fontsize="small")
+
+
+def _annotate(ax, x: float, y: float, text: str, *, corner: str = "upper right") -> None:
+    """Marks (x, y) and writes `text` in a corner of the axes with an arrow,
+    so that the label never sits on the curve or on another label."""
+    ax.plot([x], [y], marker="o", ms=5, color="black", zorder=5)
+    pos = {"upper right": (0.97, 0.93, "right", "top"), "lower right": (0.97, 0.07, "right", "bottom"),
+           "upper left": (0.03, 0.93, "left", "top"), "lower left": (0.03, 0.07, "left", "bottom"),
+           "center right": (0.97, 0.5, "right", "center"), "upper center": (0.5, 0.93, "center", "top")}[corner]
+    ax.annotate(text, xy=(x, y), xycoords="data", xytext=(pos[0], pos[1]), textcoords="axes fraction",
+                ha=pos[2], va=pos[3], fontsize="small", bbox=_BOX,
+                arrowprops=dict(arrowstyle="->", color="0.3", lw=0.8))
+
+
+def _unwrap_deg(a: np.ndarray) -> np.ndarray:
+    return np.degrees(np.unwrap(np.radians(a)))
+
+
+def state(trajectories, *, labels: Optional[Sequence[str]] = None, title: Optional[str] = None):
+    """The state vector against time: altitude (km, minimum annotated),
+    latitude (deg), longitude (deg east, unwrapped); speed relative to the
+    planet (m/s, ΔV from entry to exit annotated), flight-path angle (deg),
+    heading (azimuth clockwise from north, deg). Returns the Figure."""
+    items = _trajectories(trajectories)
+    labels = _labels(items, labels)
+    fig, ax = _figure(2, 3, _title(items, "State", title), (13, 7))
+    for t, label in zip(items, labels):
+        time = t.time_s
+        ax[0, 0].plot(time, t.altitude_m / 1e3, label=label)
+        ax[0, 1].plot(time, t.latitude_deg, label=label)
+        ax[0, 2].plot(time, _unwrap_deg(t.longitude_deg), label=label)
+        ax[1, 0].plot(time, t.speed_m_s, label=label)
+        ax[1, 1].plot(time, t.flight_path_angle_deg, label=label)
+        ax[1, 2].plot(time, _unwrap_deg(t.heading_deg), label=label)
+    ax[0, 0].set_ylabel("altitude (km)")
+    ax[0, 1].set_ylabel("latitude (deg)")
+    ax[0, 2].set_ylabel("longitude (deg east)")
+    ax[1, 0].set_ylabel("speed, relative (m/s)")
+    ax[1, 1].set_ylabel("flight-path angle (deg)")
+    ax[1, 2].set_ylabel("heading, azimuth from north (deg)")
+    if len(items) == 1:
+        t = items[0]
+        s = t.summary
+        _annotate(ax[0, 0], s["time_of_min_altitude_s"], s["min_altitude_m"] / 1e3,
+                  f"minimum {s['min_altitude_m'] / 1e3:.2f} km\nat {s['time_of_min_altitude_s']:.1f} s",
+                  corner="upper center")
+        v0, v1 = t.speed_m_s[0], t.speed_m_s[-1]
+        ax[1, 0].annotate("", xy=(t.time_s[-1], v1), xytext=(t.time_s[-1], v0),
+                          arrowprops=dict(arrowstyle="<->", color="0.3"))
+        ax[1, 0].axhline(v0, color="0.6", lw=0.8, ls=":")
+        ax[1, 0].text(0.97, 0.5, f"ΔV {s['delta_v_m_s']:.1f} m/s", transform=ax[1, 0].transAxes,
+                      ha="right", va="center", fontsize="small", bbox=_BOX)
+    _finish(fig, ax, items, labels)
+    return fig
+
+
+def heating(trajectories, *, labels: Optional[Sequence[str]] = None, title: Optional[str] = None):
+    """Stagnation-point heating against time: heat rate (W/cm², peak
+    annotated) and heat load (J/cm², total annotated). Returns the Figure."""
+    items = _trajectories(trajectories)
+    labels = _labels(items, labels)
+    fig, ax = _figure(2, 1, _title(items, "Stagnation heating", title), (8, 7))
+    for t, label in zip(items, labels):
+        ax[0, 0].plot(t.time_s, t.heat_rate_w_cm2, label=label)
+        ax[1, 0].plot(t.time_s, t.heat_load_j_cm2, label=label)
+    ax[0, 0].set_ylabel("heat rate (W/cm²)")
+    ax[1, 0].set_ylabel("heat load (J/cm²)")
+    if len(items) == 1:
+        s = items[0].summary
+        _annotate(ax[0, 0], s["time_of_max_heat_rate_s"], s["max_heat_rate_w_cm2"],
+                  f"peak {s['max_heat_rate_w_cm2']:.2f} W/cm²\nat {s['time_of_max_heat_rate_s']:.1f} s")
+        _annotate(ax[1, 0], items[0].time_s[-1], s["heat_load_j_cm2"],
+                  f"heat load {s['heat_load_j_cm2']:.0f} J/cm²", corner="lower right")
+    _finish(fig, ax, items, labels)
+    return fig
+
+
+def g_load(trajectories, *, labels: Optional[Sequence[str]] = None, title: Optional[str] = None):
+    """Non-gravitational acceleration in Earth g (9.80665 m/s²): tangential
+    (along the velocity), normal (in the vertical plane), binormal and the
+    magnitude (maximum annotated). One trajectory: the four components on
+    one axes; several: the magnitudes overlaid. Returns the Figure."""
+    items = _trajectories(trajectories)
+    labels = _labels(items, labels)
+    fig, ax = _figure(1, 1, _title(items, "g-load", title), (9, 5.5))
+    a = ax[0, 0]
+    if len(items) == 1:
+        t = items[0]
+        a.plot(t.time_s, t.tangential_g, label="tangential")
+        a.plot(t.time_s, t.normal_g, label="normal")
+        a.plot(t.time_s, t.binormal_g, label="binormal")
+        a.plot(t.time_s, t.g_load, label="magnitude", color="black", lw=2)
+        s = t.summary
+        _annotate(a, s["time_of_max_g_load_s"], s["max_g_load"],
+                  f"maximum {s['max_g_load']:.3f} g\nat {s['time_of_max_g_load_s']:.1f} s")
+        a.legend(loc="center right", fontsize="small")
+    else:
+        for t, label in zip(items, labels):
+            a.plot(t.time_s, t.g_load, label=label)
+    a.set_ylabel("acceleration (g₀ = 9.80665 m/s²)")
+    _finish(fig, ax, items, labels)
+    return fig
+
+
+def controls(trajectories, *, labels: Optional[Sequence[str]] = None, title: Optional[str] = None):
+    """The controls against time: thrust (N), angle of attack α (deg), bank
+    angle (deg; 0 lift up, 180 lift down, positive a left turn). Returns
+    the Figure."""
+    items = _trajectories(trajectories)
+    labels = _labels(items, labels)
+    fig, ax = _figure(3, 1, _title(items, "Controls", title), (8, 8))
+    for t, label in zip(items, labels):
+        ax[0, 0].plot(t.time_s, t.thrust_n, label=label)
+        ax[1, 0].plot(t.time_s, t.alpha_deg, label=label)
+        ax[2, 0].plot(t.time_s, t.bank_deg, label=label)
+    ax[0, 0].set_ylabel("thrust (N)")
+    ax[1, 0].set_ylabel("angle of attack (deg)")
+    ax[2, 0].set_ylabel("bank angle (deg)")
+    _finish(fig, ax, items, labels)
+    return fig
+
+
+def corridor(result, *, title: Optional[str] = None):
+    """Altitude (km) against time of the four bound trajectories of an
+    :func:`acaps.corridor` result (lift up and lift down, each at its upper
+    and lower dynamic bound), the corridor and its width in the title.
+    Returns the Figure."""
+    bounds = result.bound_trajectories()
+    if not bounds:
+        raise ValueError("this corridor result has no bound trajectories to plot")
+    fig, ax = _figure(1, 1, title or _corridor_title(result), (10, 6))
+    a = ax[0, 0]
+    styles = {"lift_up": "-", "lift_down": "--"}
+    for (lift, bound), t in bounds.items():
+        angle = t.mission.entry["flight_path_angle_deg"]
+        a.plot(t.time_s, t.altitude_m / 1e3, ls=styles.get(lift, "-"),
+               label=f"{lift.replace('_', ' ')}, {bound.replace('_', ' ')}: γ {angle:.3f}°")
+    a.set_ylabel("altitude (km)")
+    a.legend(fontsize="small", loc="upper right")
+    _finish(fig, ax, [None], [""])
+    return fig
+
+
+def _corridor_title(result) -> str:
+    c = result.corridor
+    if c is None:
+        return "Entry corridor: none"
+    return f"Entry corridor [{c['lower_deg']:.3f}°, {c['upper_deg']:.3f}°], width {c['width_deg']:.3f}°"
+
+
+def compare(result, *, title: Optional[str] = None):
+    """The two trajectories of an :func:`acaps.compare` result overlaid in
+    six panels: altitude, speed, flight-path angle, heading, heat rate and
+    g-load against time. Returns the Figure."""
+    a, b = result.trajectory_a, result.trajectory_b
+    labels = [result.label_a, result.label_b]
+    fig, ax = _figure(2, 3, title or "Comparison: " + " vs ".join(labels), (13, 7))
+    for t, label, ls in ((a, labels[0], "-"), (b, labels[1], "--")):
+        ax[0, 0].plot(t.time_s, t.altitude_m / 1e3, ls=ls, label=label)
+        ax[0, 1].plot(t.time_s, t.speed_m_s, ls=ls, label=label)
+        ax[0, 2].plot(t.time_s, t.flight_path_angle_deg, ls=ls, label=label)
+        ax[1, 0].plot(t.time_s, _unwrap_deg(t.heading_deg), ls=ls, label=label)
+        ax[1, 1].plot(t.time_s, t.heat_rate_w_cm2, ls=ls, label=label)
+        ax[1, 2].plot(t.time_s, t.g_load, ls=ls, label=label)
+    ax[0, 0].set_ylabel("altitude (km)")
+    ax[0, 1].set_ylabel("speed, relative (m/s)")
+    ax[0, 2].set_ylabel("flight-path angle (deg)")
+    ax[1, 0].set_ylabel("heading, azimuth from north (deg)")
+    ax[1, 1].set_ylabel("heat rate (W/cm²)")
+    ax[1, 2].set_ylabel("g-load (g₀)")
+    _finish(fig, ax, [a, b], labels)
+    return fig
