@@ -42,8 +42,19 @@ fn heat_load_is_the_integral_of_heat_rate() {
 /// accuracy, 1e-7 deg).
 #[test]
 fn extremes_are_located_exactly() {
-    let coarse = simulate(&mars2007()).unwrap().summary;
-    let mut m = mars2007();
+    // Fidelity 1 too: its exponential atmosphere gives a non-negligible
+    // heat rate at entry, which must be compared in the same units as the
+    // rest of the pass (a unit slip there once reported 158 W/cm² at t = 0).
+    for fidelity in [1, 3] {
+        let mut base = mars2007();
+        base.set_fidelity(fidelity).unwrap();
+        extremes_bound_a_fine_sampling(base);
+    }
+}
+
+fn extremes_bound_a_fine_sampling(base: Mission) {
+    let coarse = simulate(&base).unwrap().summary;
+    let mut m = base;
     m.simulation.output_step_s = 0.001;
     let t = simulate(&m).unwrap();
     let s = &t.summary;

@@ -268,6 +268,7 @@ impl<'a> Flight<'a> {
         let atm_bottom = dynamics.atmosphere().lower_limit_m();
         let command0 = system.command(0.0, &x0);
         let s0 = output::sample(dynamics, 0.0, &x0, &command0);
+        let f0 = dynamics.forces(&x0, &command0);
         let mut flight = Self {
             integ,
             samples_on: options.samples,
@@ -282,8 +283,10 @@ impl<'a> Flight<'a> {
             r_table_bottom: atm_bottom.map(|h| (radius + h) / length),
             samples: Vec::new(),
             min_altitude: (0.0, s0.altitude_m),
-            heat: PeakTracker::new(0.0, s0.heat_rate_w_cm2),
-            g_load: PeakTracker::new(0.0, s0.g_load),
+            // The trackers work in canonical units (heat-rate integrand
+            // ρ̄^N v̄^M and acceleration in V²/R), like their `push` values.
+            heat: PeakTracker::new(0.0, f0.heat_rate),
+            g_load: PeakTracker::new(0.0, (f0.a_s * f0.a_s + f0.a_n * f0.a_n + f0.a_w * f0.a_w).sqrt()),
             termination: None,
             final_tx: None,
             duration_s: sim.duration_s,
