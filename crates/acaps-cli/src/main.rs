@@ -3,6 +3,7 @@
 //! Thin by design: parse the arguments, call `acaps-core`, print or write.
 //! Errors go to stderr with a non-zero exit code.
 
+mod compare;
 mod output;
 mod simulate;
 
@@ -28,6 +29,10 @@ enum Command {
     /// Fly one trajectory of a mission file and print the pre-flight inputs
     /// and the results summary.
     Simulate(SimulateArgs),
+    /// Fly a mission at two fidelity degrees and print both summaries, their
+    /// differences (B − A) and the largest difference of every output
+    /// variable over time.
+    Compare(CompareArgs),
 }
 
 /// Options that override the mission file for quick studies.
@@ -68,10 +73,46 @@ pub struct SimulateArgs {
     pub json: bool,
 }
 
+/// `acaps compare`. `--fidelity` takes the two degrees A and B, so the
+/// other overrides are listed here rather than through [`Overrides`].
+#[derive(Debug, Args)]
+#[command(after_long_help = compare::JSON_HELP)]
+pub struct CompareArgs {
+    /// Mission file (TOML; see docs/mission-format.md).
+    pub mission: PathBuf,
+    /// The two fidelity degrees to compare, A then B (1–5; 1–2 exponential
+    /// density, 3–5 table; 4 adds J2, 5 J3; 1 is non-rotating). Differences
+    /// are B − A.
+    #[arg(long, value_name = "DEGREE", num_args = 2, required = true)]
+    pub fidelity: Vec<u8>,
+    /// Entry flight-path angle, degrees (negative: descending), both runs.
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
+    pub gamma_deg: Option<f64>,
+    /// Constant bank angle, degrees (0 lift up, 180 lift down), both runs;
+    /// replaces the mission's guidance, keeping its angle of attack and thrust.
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
+    pub bank_deg: Option<f64>,
+    /// Time limit of both runs, s.
+    #[arg(long, value_name = "S")]
+    pub duration_s: Option<f64>,
+    /// Write both trajectories to FILE as one CSV: a leading `configuration`
+    /// column (`a` or `b`), then every output variable (names carry units);
+    /// the rows of A, then those of B. Written atomically.
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// Flights of each configuration for the run time (the median is shown).
+    #[arg(long, value_name = "N", default_value_t = 5, value_parser = clap::value_parser!(u16).range(1..))]
+    pub timing_runs: u16,
+    /// Print the comparison as JSON instead of text (keys: see --help).
+    #[arg(long)]
+    pub json: bool,
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Simulate(args) => simulate::run(&args),
+        Command::Compare(args) => compare::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

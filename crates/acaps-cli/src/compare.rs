@@ -1,0 +1,224 @@
+//! `acaps compare`: a mission at two fidelity degrees (acaps-core
+//! `design::compare`), printed as a table or JSON, both trajectories to CSV.
+
+use std::fmt::Write as _;
+
+use acaps_core::design::compare::{compare_fidelities, CompareOptions, Comparison, Configuration};
+use acaps_core::simulate::{FinalState, Summary};
+use serde_json::{json, Map, Value};
+
+use crate::output::write_atomically;
+use crate::simulate::load;
+use crate::{CompareArgs, Overrides};
+
+/// The JSON keys, shown by `acaps compare --help`.
+pub const JSON_HELP: &str = "\
+JSON output (--json), differences always B - A:
+  mission            the mission's name
+  a, b               each {label, fidelity, summary, run_time}:
+                       label     the models in words
+                       fidelity  the degree (1-5)
+                       summary   the keys of `acaps simulate --json`
+                       run_time  {median_s, min_s, max_s, runs}: wall time of
+                                 each flight (median of --timing-runs flights)
+  differences        {min_altitude_m, time_of_min_altitude_s, max_g_load,
+                      time_of_max_g_load_s, max_heat_rate_w_cm2,
+                      time_of_max_heat_rate_s, heat_load_j_cm2, delta_v_m_s,
+                      apoapsis_altitude_m (null unless both runs exit on closed
+                      orbits), same_termination, final {time_s, altitude_m,
+                      latitude_deg, longitude_deg, speed_m_s,
+                      flight_path_angle_deg, heading_deg, mass_kg}}
+                     (longitude and heading differences in (-180, 180] deg)
+  grid               {points, step_s, end_s}: the common time grid, the shared
+                     output times k*step up to the earlier end of the two runs
+  max_differences    one key per output variable (the CSV column names, which
+                     carry the unit), each {max_abs_difference, time_s}: the
+                     largest |B - A| on the grid and when it occurs
+
+Both runs need the same output step (the mission's simulation.output_step_s).";
+
+pub fn run(args: &CompareArgs) -> Result<(), String> {
+    let (fa, fb) = match args.fidelity.as_slice() {
+        [a, b] => (*a, *b),
+        other => return Err(format!("--fidelity takes exactly two degrees (A B), got {}", other.len())),
+    };
+    let overrides =
+        Overrides { fidelity: None, gamma_deg: args.gamma_deg, bank_deg: args.bank_deg, duration_s: args.duration_s };
+    let mission = load(&args.mission, &overrides)?;
+    let options = CompareOptions { timing_runs: usize::from(args.timing_runs), ..CompareOptions::default() };
+    let c = compare_fidelities(&mission, fa, fb, &options).map_err(|e| format!("--fidelity {fa} {fb}: {e}"))?;
+    if let Some(path) = &args.csv {
+        write_atomically(path, |w| c.write_csv(w))?;
+    }
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&to_json(&mission.name, &c)?).map_err(|e| e.to_string())?);
+    } else {
+        print!("{}", text(&mission.name, &c));
+        if let Some(path) = &args.csv {
+            println!(
+                "\nwrote {} + {} samples (configuration a, b) to {}",
+                c.a.trajectory.samples.len(),
+                c.b.trajectory.samples.len(),
+                path.display()
+            );
+        }
+    }
+    Ok(())
+}
+
+fn to_json(name: &str, c: &Comparison) -> Result<Value, String> {
+    let config = |k: &Configuration| -> Result<Value, String> {
+        Ok(json!({
+            "label": k.label,
+            "fidelity": k.models.degree(),
+            "summary": value(&k.trajectory.summary)?,
+            "run_time": value(&k.run_time)?,
+        }))
+    };
+    let mut max = Map::new();
+    for v in &c.variables {
+        max.insert(v.name.to_string(), json!({ "max_abs_difference": v.max_abs_difference, "time_s": v.time_s }));
+    }
+    Ok(json!({
+        "mission": name,
+        "a": config(&c.a)?,
+        "b": config(&c.b)?,
+        "differences": value(&c.summary)?,
+        "grid": value(&c.grid)?,
+        "max_differences": max,
+    }))
+}
+
+fn value<T: serde::Serialize>(x: &T) -> Result<Value, String> {
+    serde_json::to_value(x).map_err(|e| e.to_string())
+}
+
+/// A number for the table: fixed-point in a readable range, else exponent.
+fn num(x: f64) -> String {
+    let a = x.abs();
+    if x == 0.0 {
+        "0".into()
+    } else if (1e-3..1e7).contains(&a) {
+        format!("{x:.4}")
+    } else {
+        format!("{x:.4e}")
+    }
+}
+
+/// The unit a column name carries (its suffix), for the table.
+fn unit(name: &str) -> &'static str {
+    const SUFFIXES: &[(&str, &str)] = &[
+        ("_kg_m2_s", "kg m^2/s"),
+        ("_kg_m3", "kg/m^3"),
+        ("_m_s2", "m/s^2"),
+        ("_w_cm2", "W/cm^2"),
+        ("_j_cm2", "J/cm^2"),
+        ("_j_kg", "J/kg"),
+        ("_m_s", "m/s"),
+        ("_deg", "deg"),
+        ("_kg", "kg"),
+        ("_pa", "Pa"),
+        ("_n", "N"),
+        ("_m", "m"),
+        ("_s", "s"),
+        ("_g", "g0"),
+    ];
+    if name == "g_load" {
+        return "g0";
+    }
+    SUFFIXES.iter().find(|(s, _)| name.ends_with(s)).map_or("-", |(_, u)| u)
+}
+
+fn text(name: &str, c: &Comparison) -> String {
+    let (sa, sb, d) = (&c.a.trajectory.summary, &c.b.trajectory.summary, &c.summary);
+    let mut o = String::new();
+    let _ = writeln!(o, "acaps {} — compare, mission \"{name}\"", env!("CARGO_PKG_VERSION"));
+    let _ = writeln!(o, "  A  {}", c.a.label);
+    let _ = writeln!(o, "  B  {}", c.b.label);
+    let _ = writeln!(o, "\nSUMMARY (differences B - A)");
+    let row = |o: &mut String, q: &str, a: String, b: String, diff: String| {
+        let _ = writeln!(o, "  {q:<34} {a:>18} {b:>18} {diff:>16}");
+    };
+    row(&mut o, "quantity", "A".into(), "B".into(), "B - A".into());
+    row(&mut o, "termination", sa.termination.describe().into(), sb.termination.describe().into(), if d.same_termination { "same" } else { "differs" }.into());
+    let rows: [(&str, fn(&Summary) -> f64, f64); 8] = [
+        ("minimum altitude, m", |s| s.min_altitude_m, d.min_altitude_m),
+        ("time of minimum altitude, s", |s| s.time_of_min_altitude_s, d.time_of_min_altitude_s),
+        ("peak g-load, g0", |s| s.max_g_load, d.max_g_load),
+        ("time of peak g-load, s", |s| s.time_of_max_g_load_s, d.time_of_max_g_load_s),
+        ("peak heat rate, W/cm^2", |s| s.max_heat_rate_w_cm2, d.max_heat_rate_w_cm2),
+        ("time of peak heat rate, s", |s| s.time_of_max_heat_rate_s, d.time_of_max_heat_rate_s),
+        ("heat load, J/cm^2", |s| s.heat_load_j_cm2, d.heat_load_j_cm2),
+        ("delta-V (entry - final), m/s", |s| s.delta_v_m_s, d.delta_v_m_s),
+    ];
+    for (q, get, diff) in rows {
+        row(&mut o, q, num(get(sa)), num(get(sb)), num(diff));
+    }
+    let apo = |s: &Summary| s.orbit.and_then(|x| x.apoapsis_altitude_m).map_or("n/a".to_string(), num);
+    row(&mut o, "apoapsis altitude, m", apo(sa), apo(sb), d.apoapsis_altitude_m.map_or("n/a".to_string(), num));
+    let finals: [(&str, fn(&FinalState) -> f64); 8] = [
+        ("final time, s", |f| f.time_s),
+        ("final altitude, m", |f| f.altitude_m),
+        ("final latitude, deg", |f| f.latitude_deg),
+        ("final longitude, deg", |f| f.longitude_deg),
+        ("final speed, m/s", |f| f.speed_m_s),
+        ("final flight-path angle, deg", |f| f.flight_path_angle_deg),
+        ("final heading (azimuth), deg", |f| f.heading_deg),
+        ("final mass, kg", |f| f.mass_kg),
+    ];
+    for (q, get) in finals {
+        row(&mut o, q, num(get(&sa.final_state)), num(get(&sb.final_state)), num(get(&d.final_state)));
+    }
+    let (ra, rb) = (&c.a.run_time, &c.b.run_time);
+    row(
+        &mut o,
+        &format!("run time (median of {}), ms", ra.runs),
+        num(ra.median_s * 1e3),
+        num(rb.median_s * 1e3),
+        num((rb.median_s - ra.median_s) * 1e3),
+    );
+    let g = &c.grid;
+    let _ = writeln!(
+        o,
+        "\nLARGEST DIFFERENCES OVER TIME (|B - A| on {} common output times, 0 to {} s every {} s)",
+        g.points,
+        num(g.end_s),
+        g.step_s
+    );
+    let _ = writeln!(o, "  {:<28} {:<10} {:>16} {:>12}", "variable", "unit", "max |B - A|", "at t, s");
+    for v in &c.variables {
+        let _ = writeln!(o, "  {:<28} {:<10} {:>16} {:>12}", v.name, unit(v.name), num(v.max_abs_difference), num(v.time_s));
+    }
+    o
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn units_come_from_the_column_suffixes() {
+        for (name, u) in [
+            ("altitude_m", "m"),
+            ("speed_m_s", "m/s"),
+            ("radial_gravity_m_s2", "m/s^2"),
+            ("angular_momentum_kg_m2_s", "kg m^2/s"),
+            ("density_kg_m3", "kg/m^3"),
+            ("heat_rate_w_cm2", "W/cm^2"),
+            ("g_load", "g0"),
+            ("normal_g", "g0"),
+            ("lift_n", "N"),
+            ("mach", "-"),
+        ] {
+            assert_eq!(unit(name), u, "{name}");
+        }
+    }
+
+    #[test]
+    fn numbers_switch_to_exponent_outside_the_readable_range() {
+        assert_eq!(num(0.0), "0");
+        assert_eq!(num(-12.5), "-12.5000");
+        assert_eq!(num(1.5e12), "1.5000e12");
+        assert_eq!(num(2e-6), "2.0000e-6");
+    }
+}
