@@ -4,7 +4,7 @@
 use std::fmt::Write as _;
 
 use acaps_core::design::compare::{compare_fidelities, CompareOptions, Comparison, Configuration};
-use acaps_core::simulate::{FinalState, Summary};
+use acaps_core::simulate::Summary;
 use serde_json::{json, Map, Value};
 
 use crate::output::write_atomically;
@@ -141,33 +141,34 @@ fn text(name: &str, c: &Comparison) -> String {
     };
     row(&mut o, "quantity", "A".into(), "B".into(), "B - A".into());
     row(&mut o, "termination", sa.termination.describe().into(), sb.termination.describe().into(), if d.same_termination { "same" } else { "differs" }.into());
-    let rows: [(&str, fn(&Summary) -> f64, f64); 8] = [
-        ("minimum altitude, m", |s| s.min_altitude_m, d.min_altitude_m),
-        ("time of minimum altitude, s", |s| s.time_of_min_altitude_s, d.time_of_min_altitude_s),
-        ("peak g-load, g0", |s| s.max_g_load, d.max_g_load),
-        ("time of peak g-load, s", |s| s.time_of_max_g_load_s, d.time_of_max_g_load_s),
-        ("peak heat rate, W/cm^2", |s| s.max_heat_rate_w_cm2, d.max_heat_rate_w_cm2),
-        ("time of peak heat rate, s", |s| s.time_of_max_heat_rate_s, d.time_of_max_heat_rate_s),
-        ("heat load, J/cm^2", |s| s.heat_load_j_cm2, d.heat_load_j_cm2),
-        ("delta-V (entry - final), m/s", |s| s.delta_v_m_s, d.delta_v_m_s),
+    let rows = [
+        ("minimum altitude, m", sa.min_altitude_m, sb.min_altitude_m, d.min_altitude_m),
+        ("time of minimum altitude, s", sa.time_of_min_altitude_s, sb.time_of_min_altitude_s, d.time_of_min_altitude_s),
+        ("peak g-load, g0", sa.max_g_load, sb.max_g_load, d.max_g_load),
+        ("time of peak g-load, s", sa.time_of_max_g_load_s, sb.time_of_max_g_load_s, d.time_of_max_g_load_s),
+        ("peak heat rate, W/cm^2", sa.max_heat_rate_w_cm2, sb.max_heat_rate_w_cm2, d.max_heat_rate_w_cm2),
+        ("time of peak heat rate, s", sa.time_of_max_heat_rate_s, sb.time_of_max_heat_rate_s, d.time_of_max_heat_rate_s),
+        ("heat load, J/cm^2", sa.heat_load_j_cm2, sb.heat_load_j_cm2, d.heat_load_j_cm2),
+        ("delta-V (entry - final), m/s", sa.delta_v_m_s, sb.delta_v_m_s, d.delta_v_m_s),
     ];
-    for (q, get, diff) in rows {
-        row(&mut o, q, num(get(sa)), num(get(sb)), num(diff));
+    for (q, a, b, diff) in rows {
+        row(&mut o, q, num(a), num(b), num(diff));
     }
     let apo = |s: &Summary| s.orbit.and_then(|x| x.apoapsis_altitude_m).map_or("n/a".to_string(), num);
     row(&mut o, "apoapsis altitude, m", apo(sa), apo(sb), d.apoapsis_altitude_m.map_or("n/a".to_string(), num));
-    let finals: [(&str, fn(&FinalState) -> f64); 8] = [
-        ("final time, s", |f| f.time_s),
-        ("final altitude, m", |f| f.altitude_m),
-        ("final latitude, deg", |f| f.latitude_deg),
-        ("final longitude, deg", |f| f.longitude_deg),
-        ("final speed, m/s", |f| f.speed_m_s),
-        ("final flight-path angle, deg", |f| f.flight_path_angle_deg),
-        ("final heading (azimuth), deg", |f| f.heading_deg),
-        ("final mass, kg", |f| f.mass_kg),
+    let (fa, fb, fd) = (&sa.final_state, &sb.final_state, &d.final_state);
+    let finals = [
+        ("final time, s", fa.time_s, fb.time_s, fd.time_s),
+        ("final altitude, m", fa.altitude_m, fb.altitude_m, fd.altitude_m),
+        ("final latitude, deg", fa.latitude_deg, fb.latitude_deg, fd.latitude_deg),
+        ("final longitude, deg", fa.longitude_deg, fb.longitude_deg, fd.longitude_deg),
+        ("final speed, m/s", fa.speed_m_s, fb.speed_m_s, fd.speed_m_s),
+        ("final flight-path angle, deg", fa.flight_path_angle_deg, fb.flight_path_angle_deg, fd.flight_path_angle_deg),
+        ("final heading (azimuth), deg", fa.heading_deg, fb.heading_deg, fd.heading_deg),
+        ("final mass, kg", fa.mass_kg, fb.mass_kg, fd.mass_kg),
     ];
-    for (q, get) in finals {
-        row(&mut o, q, num(get(&sa.final_state)), num(get(&sb.final_state)), num(get(&d.final_state)));
+    for (q, a, b, diff) in finals {
+        row(&mut o, q, num(a), num(b), num(diff));
     }
     let (ra, rb) = (&c.a.run_time, &c.b.run_time);
     row(

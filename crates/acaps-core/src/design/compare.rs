@@ -32,7 +32,7 @@ use thiserror::Error;
 use crate::dynamics::Models;
 use crate::mission::{Mission, MissionError};
 use crate::simulate::{
-    column_names, simulate_with_options, FinalState, SimulateOptions, SimulationError, Summary, Trajectory,
+    column_names, simulate_with_options, FinalState, Sample, SimulateOptions, SimulationError, Summary, Trajectory,
     COLUMNS,
 };
 
@@ -302,14 +302,14 @@ fn variable_differences(a: &Trajectory, b: &Trajectory, step_s: f64) -> (Grid, V
     let end_s = sa.last().map_or(0.0, |s| s.time_s);
     let grid = Grid { points, step_s, end_s };
 
-    let max_over = |name: &'static str, diff: &dyn Fn(usize) -> f64| -> VariableDifference {
+    let max_over = |name: &'static str, diff: &dyn Fn(&Sample, &Sample) -> f64| -> VariableDifference {
         let mut best = VariableDifference { name, max_abs_difference: 0.0, time_s: 0.0 };
-        for i in 0..points {
-            let d = diff(i).abs();
+        for (x, y) in sa.iter().zip(sb) {
+            let d = diff(x, y).abs();
             // A NaN difference wins, so that it is seen rather than hidden.
             if d > best.max_abs_difference || (d.is_nan() && !best.max_abs_difference.is_nan()) {
                 best.max_abs_difference = d;
-                best.time_s = sa[i].time_s;
+                best.time_s = x.time_s;
             }
         }
         best
@@ -319,13 +319,13 @@ fn variable_differences(a: &Trajectory, b: &Trajectory, step_s: f64) -> (Grid, V
     for c in COLUMNS.iter().filter(|c| c.name != "time_s") {
         let get = c.get;
         let v = if wraps(c.name) {
-            max_over(c.name, &|i| angle_difference_deg(get(&sa[i]), get(&sb[i])))
+            max_over(c.name, &|x, y| angle_difference_deg(get(x), get(y)))
         } else {
-            max_over(c.name, &|i| get(&sb[i]) - get(&sa[i]))
+            max_over(c.name, &|x, y| get(y) - get(x))
         };
         variables.push(v);
         if both_mach && c.name == "density_kg_m3" {
-            variables.push(max_over("mach", &|i| sb[i].mach.unwrap_or(f64::NAN) - sa[i].mach.unwrap_or(f64::NAN)));
+            variables.push(max_over("mach", &|x, y| y.mach.unwrap_or(f64::NAN) - x.mach.unwrap_or(f64::NAN)));
         }
     }
     (grid, variables)
