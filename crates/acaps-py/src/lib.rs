@@ -8,6 +8,7 @@
 
 use pyo3::prelude::*;
 
+mod compare;
 mod convert;
 mod html;
 mod mission;
@@ -25,6 +26,8 @@ fn _acaps(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::simulate_batch, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::sweep_flight_path_angle, m)?)?;
+    m.add_class::<compare::PyComparison>()?;
+    m.add_function(wrap_pyfunction!(compare::compare, m)?)?;
     m.add_function(wrap_pyfunction!(mission::_mission_from_state, m)?)?;
     Ok(())
 }

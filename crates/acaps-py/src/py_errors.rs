@@ -12,6 +12,7 @@
 //! from an invalid mission also carries `problems`: a list of
 //! `{"field", "value", "message"}` dicts, one per problem, in the core's order.
 
+use acaps_core::design::compare::CompareError;
 use acaps_core::mission::MissionError as CoreMissionError;
 use acaps_core::simulate::SimulationError as CoreSimulationError;
 use pyo3::create_exception;
@@ -43,7 +44,8 @@ pub fn mission_error(py: Python<'_>, e: &CoreMissionError) -> PyErr {
     mission_error_prefixed(py, e, "")
 }
 
-fn mission_error_prefixed(py: Python<'_>, e: &CoreMissionError, prefix: &str) -> PyErr {
+/// As [`mission_error`], with `prefix` before the core's message.
+pub fn mission_error_prefixed(py: Python<'_>, e: &CoreMissionError, prefix: &str) -> PyErr {
     let err = MissionError::new_err(format!("{prefix}{e}"));
     let problems = PyList::empty(py);
     if let CoreMissionError::Invalid { problems: list, .. } = e {
@@ -73,6 +75,20 @@ pub fn simulation_error_prefixed(py: Python<'_>, e: &CoreSimulationError, prefix
     match e {
         CoreSimulationError::Mission(m) => mission_error_prefixed(py, m, prefix),
         other => SimulationError::new_err(format!("{prefix}{other}")),
+    }
+}
+
+/// A Python exception from a core comparison error: a bad fidelity degree
+/// or different output steps are the missions' fault (`MissionError`); a
+/// failed flight is a `SimulationError` (or `MissionError` if the mission
+/// was invalid). The message is the core's.
+pub fn compare_error(py: Python<'_>, e: &CompareError) -> PyErr {
+    match e {
+        CompareError::Fidelity { source, .. } => mission_error_prefixed(py, source, &format!("{e}").replace(&source.to_string(), "")),
+        CompareError::Simulation { source, .. } => {
+            simulation_error_prefixed(py, source, &format!("{e}").replace(&source.to_string(), ""))
+        }
+        other => MissionError::new_err(other.to_string()),
     }
 }
 

@@ -26,11 +26,13 @@ message.
 
 from ._acaps import (
     AcapsError,
+    Comparison,
     Mission,
     MissionError,
     SimulationError,
     Trajectory,
     __version__,
+    compare,
     simulate,
     simulate_batch,
     sweep_flight_path_angle,
@@ -39,11 +41,13 @@ from ._globe import globe
 
 __all__ = [
     "AcapsError",
+    "Comparison",
     "Mission",
     "MissionError",
     "SimulationError",
     "Trajectory",
     "__version__",
+    "compare",
     "globe",
     "plot",
     "simulate",
