@@ -309,9 +309,16 @@ impl PyMission {
         format!("Mission({})", self.describe())
     }
 
+    /// Two missions are equal when they fly the same (every value in force
+    /// equal), wherever they came from (file, text or dict).
     fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
         match other.cast::<PyMission>() {
-            Ok(o) => *self.inner == *o.get().inner,
+            Ok(o) => {
+                let (mut a, mut b) = (CoreMission::clone(&self.inner), CoreMission::clone(&o.get().inner));
+                a.source = None;
+                b.source = None;
+                a == b
+            }
             Err(_) => false,
         }
     }

@@ -1,0 +1,238 @@
+"""Type stubs of the compiled module acaps._acaps (see the package docstring).
+
+Units: SI, angles in degrees, heading = azimuth clockwise from north.
+"""
+
+from os import PathLike
+from typing import Any, Dict, List, Literal, Mapping, Optional, Sequence, Union, overload
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+_Array = npt.NDArray[np.float64]
+_Path = Union[str, PathLike]
+
+class AcapsError(ValueError):
+    """Base class of every acaps error (a ValueError)."""
+
+class MissionError(AcapsError):
+    """A mission that cannot be read or is invalid; message from the core.
+
+    problems: one {"field", "value", "message"} dict per problem (empty for
+    syntax and I/O errors)."""
+
+    problems: List[Dict[str, str]]
+    index: int  # set by batch functions: the failing item
+
+class SimulationError(AcapsError):
+    """A valid mission whose flight could not be completed (singular state,
+    leaving the atmosphere table, integrator failure)."""
+
+    index: int  # set by batch functions: the failing item
+
+class Mission:
+    """A validated mission (immutable). See docs/mission-format.md for keys."""
+
+    @staticmethod
+    def from_toml(path: _Path) -> Mission: ...
+    @staticmethod
+    def from_toml_str(text: str, *, base_dir: Optional[_Path] = None, source_name: str = "<string>") -> Mission: ...
+    @staticmethod
+    def from_dict(data: Mapping[str, Any], *, base_dir: Optional[_Path] = None) -> Mission: ...
+    def replace(self, **changes: Any) -> Mission:
+        """E.g. replace(entry={"flight_path_angle_deg": -10.5}); None removes a key."""
+    def to_dict(self) -> Dict[str, Any]: ...
+    def to_toml(self) -> str: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def source(self) -> Optional[str]: ...
+    @property
+    def fidelity(self) -> Optional[int]:
+        """1–5, or None for a custom model combination."""
+    @property
+    def entry(self) -> Dict[str, float]:
+        """altitude_m, latitude_deg, longitude_deg, speed_m_s (relative),
+        flight_path_angle_deg, heading_deg (azimuth)."""
+    @property
+    def planet(self) -> Dict[str, Any]:
+        """name, radius_m, mu_m3_s2, rotation_rad_s, j2, j3."""
+    @property
+    def vehicle(self) -> Dict[str, float]:
+        """mass_kg, area_m2, lift_to_drag, ballistic_coefficient_kg_m2, nose_radius_m, isp_s."""
+    @property
+    def simulation(self) -> Dict[str, Any]:
+        """models (words), duration_s, interface_altitude_m, output_step_s, rtol, local_mean_solar_time_h."""
+    @property
+    def guidance(self) -> str: ...
+    def _repr_html_(self) -> str: ...
+
+class Trajectory:
+    """A flown trajectory: one read-only numpy array per CSV column."""
+
+    @property
+    def time_s(self) -> _Array:
+        """Time since entry, s."""
+    @property
+    def altitude_m(self) -> _Array:
+        """Altitude above the reference sphere, m."""
+    @property
+    def latitude_deg(self) -> _Array:
+        """Planetocentric latitude, deg."""
+    @property
+    def longitude_deg(self) -> _Array:
+        """East longitude in [0, 360), deg."""
+    @property
+    def speed_m_s(self) -> _Array:
+        """Speed relative to the rotating planet, m/s."""
+    @property
+    def flight_path_angle_deg(self) -> _Array:
+        """Flight-path angle of the relative velocity, deg."""
+    @property
+    def heading_deg(self) -> _Array:
+        """Azimuth of the relative velocity, clockwise from north, deg."""
+    @property
+    def mass_kg(self) -> _Array:
+        """Mass, kg."""
+    @property
+    def thrust_n(self) -> _Array:
+        """Thrust, N."""
+    @property
+    def alpha_deg(self) -> _Array:
+        """Angle of attack, deg."""
+    @property
+    def bank_deg(self) -> _Array:
+        """Bank angle, deg (0 lift up, 180 lift down, > 0 left turn)."""
+    @property
+    def heat_rate_w_cm2(self) -> _Array:
+        """Stagnation-point heat rate, W/cm²."""
+    @property
+    def heat_load_j_cm2(self) -> _Array:
+        """Stagnation-point heat load since entry, J/cm²."""
+    @property
+    def tangential_g(self) -> _Array:
+        """Acceleration along the relative velocity, g₀."""
+    @property
+    def normal_g(self) -> _Array:
+        """Acceleration normal to the velocity in the vertical plane, g₀."""
+    @property
+    def binormal_g(self) -> _Array:
+        """Acceleration along the binormal, g₀."""
+    @property
+    def g_load(self) -> _Array:
+        """Magnitude of the non-gravitational acceleration, g₀."""
+    @property
+    def lift_n(self) -> _Array:
+        """Lift, N."""
+    @property
+    def drag_n(self) -> _Array:
+        """Drag, N."""
+    @property
+    def dynamic_pressure_pa(self) -> _Array:
+        """Dynamic pressure, Pa."""
+    @property
+    def density_kg_m3(self) -> _Array:
+        """Density, kg/m³."""
+    @property
+    def mach(self) -> Optional[_Array]:
+        """Mach number, or None without a speed of sound."""
+    @property
+    def radial_gravity_m_s2(self) -> _Array:
+        """Radial gravity (outward positive), m/s²."""
+    @property
+    def angular_momentum_x_kg_m2_s(self) -> _Array: ...
+    @property
+    def angular_momentum_y_kg_m2_s(self) -> _Array: ...
+    @property
+    def angular_momentum_z_kg_m2_s(self) -> _Array: ...
+    @property
+    def angular_momentum_kg_m2_s(self) -> _Array:
+        """Magnitude of the inertial angular momentum, kg·m²/s."""
+    @property
+    def specific_energy_j_kg(self) -> _Array:
+        """Specific mechanical energy, J/kg."""
+    @property
+    def columns(self) -> List[str]: ...
+    def __getitem__(self, name: str) -> _Array: ...
+    def __contains__(self, name: str) -> bool: ...
+    def __len__(self) -> int: ...
+    @property
+    def mission(self) -> Mission: ...
+    @property
+    def termination(self) -> Literal["atmospheric_exit", "surface_impact", "time_limit"]: ...
+    @property
+    def summary(self) -> Dict[str, Any]:
+        """The keys of `acaps simulate --json`."""
+    @property
+    def orbit(self) -> Optional[Dict[str, Any]]: ...
+    @property
+    def delta_v(self) -> Optional[Dict[str, Optional[float]]]: ...
+    @property
+    def orbit_samples(self) -> Optional[Dict[str, _Array]]:
+        """time_s, altitude_m, latitude_deg, longitude_deg, x_m, y_m, z_m."""
+    def to_dict(self) -> Dict[str, _Array]: ...
+    def to_pandas(self) -> Any: ...
+    @overload
+    def to_csv(self, path: None = None) -> str: ...
+    @overload
+    def to_csv(self, path: _Path) -> None: ...
+    def _repr_html_(self) -> str: ...
+
+class Comparison:
+    """The result of compare(): A, B, differences B − A, both trajectories."""
+
+    @property
+    def mission(self) -> str: ...
+    @property
+    def a(self) -> Dict[str, Any]: ...
+    @property
+    def b(self) -> Dict[str, Any]: ...
+    @property
+    def differences(self) -> Dict[str, Any]: ...
+    @property
+    def grid(self) -> Dict[str, Any]: ...
+    @property
+    def max_differences(self) -> Dict[str, Dict[str, float]]: ...
+    @property
+    def trajectory_a(self) -> Trajectory: ...
+    @property
+    def trajectory_b(self) -> Trajectory: ...
+    @property
+    def label_a(self) -> str: ...
+    @property
+    def label_b(self) -> str: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+    def to_csv(self) -> str: ...
+    def _repr_html_(self) -> str: ...
+
+_OnError = Literal["raise", "return"]
+
+def simulate(mission: Mission, *, periapsis_altitude_m: Optional[float] = None, samples: bool = True) -> Trajectory: ...
+def simulate_batch(
+    missions: Sequence[Mission],
+    *,
+    periapsis_altitude_m: Optional[float] = None,
+    samples: bool = True,
+    threads: Optional[int] = None,
+    on_error: _OnError = "raise",
+) -> List[Union[Trajectory, AcapsError]]: ...
+def sweep_flight_path_angle(
+    mission: Mission,
+    flight_path_angles_deg: Sequence[float],
+    *,
+    periapsis_altitude_m: Optional[float] = None,
+    samples: bool = True,
+    threads: Optional[int] = None,
+    on_error: _OnError = "raise",
+) -> List[Union[Trajectory, AcapsError]]: ...
+def compare(
+    mission: Mission,
+    a: Union[int, Mission],
+    b: Union[int, Mission],
+    *,
+    timing_runs: int = 5,
+    periapsis_altitude_m: Optional[float] = None,
+) -> Comparison: ...
+def _mission_from_state(text: str, source_name: str, base_dir: _Path, source: Optional[_Path]) -> Mission: ...
