@@ -3,3 +3,11 @@
 
 pub mod kepler;
 pub mod orbit;
+pub mod corridor;
+pub mod gamma;
+pub mod limits;
+mod search;
+
+pub use corridor::{corridor, Corridor, CorridorRange, NoCorridor};
+pub use gamma::{gamma, ApoapsisWindow, GammaResult};
+pub use limits::{Bank, Binding, CorridorLimits, DesignError};
