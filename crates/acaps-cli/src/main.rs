@@ -3,6 +3,8 @@
 //! Thin by design: parse the arguments, call `acaps-core`, print or write.
 //! Errors go to stderr with a non-zero exit code.
 
+mod corridor;
+mod gamma;
 mod output;
 mod simulate;
 
@@ -28,6 +30,12 @@ enum Command {
     /// Fly one trajectory of a mission file and print the pre-flight inputs
     /// and the results summary.
     Simulate(SimulateArgs),
+    /// Entry corridor: upper and lower dynamics for lift up and lift down
+    /// under heat-rate, g-load and minimum-apoapsis limits.
+    Corridor(corridor::CorridorArgs),
+    /// Entry flight-path angles (lift up and lift down) whose apoapsis after
+    /// exit lies in a window.
+    Gamma(gamma::GammaArgs),
 }
 
 /// Options that override the mission file for quick studies.
@@ -72,6 +80,8 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Simulate(args) => simulate::run(&args),
+        Command::Corridor(args) => corridor::run(&args),
+        Command::Gamma(args) => gamma::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,282 @@
+//! `acaps corridor`, and what it shares with `acaps gamma`: the limit
+//! options, the text formatting of angles, and the CSV of bound trajectories.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use acaps_core::design::corridor::{BankCorridor, Bound, BoundTrajectory};
+use acaps_core::design::{corridor, CorridorLimits};
+use clap::Args;
+use serde_json::{json, Value};
+
+use crate::output::write_atomically;
+use crate::simulate::load;
+use crate::Overrides;
+
+/// Limits and search settings shared by `corridor` and `gamma`.
+#[derive(Debug, Clone, Args)]
+pub struct LimitArgs {
+    /// Maximum peak stagnation heat rate, W/cm² ("inf": no limit).
+    #[arg(long, value_name = "W_CM2", default_value_t = CorridorLimits::default().max_heat_rate_w_cm2)]
+    pub max_heat_rate_w_cm2: f64,
+    /// Maximum peak g-load, Earth g₀ ("inf": no limit).
+    #[arg(long, value_name = "G", default_value_t = CorridorLimits::default().max_g_load)]
+    pub max_g: f64,
+    /// Locate every bound to this accuracy in entry flight-path angle, degrees.
+    #[arg(long, value_name = "DEG", default_value_t = CorridorLimits::default().tolerance_deg)]
+    pub tolerance_deg: f64,
+    /// Entry flight-path angles searched, degrees, as STEEP:SHALLOW.
+    #[arg(long, value_name = "STEEP:SHALLOW", default_value = "-30:-2", value_parser = parse_pair, allow_hyphen_values = true)]
+    pub search_interval_deg: (f64, f64),
+}
+
+impl LimitArgs {
+    pub fn limits(&self) -> CorridorLimits {
+        CorridorLimits {
+            max_heat_rate_w_cm2: self.max_heat_rate_w_cm2,
+            max_g_load: self.max_g,
+            tolerance_deg: self.tolerance_deg,
+            search_interval_deg: [self.search_interval_deg.0, self.search_interval_deg.1],
+            ..CorridorLimits::default()
+        }
+    }
+}
+
+/// Parses "A:B" into two numbers.
+pub fn parse_pair(s: &str) -> Result<(f64, f64), String> {
+    let (a, b) = s.split_once(':').ok_or_else(|| format!("{s:?}: expected two numbers as MIN:MAX, e.g. 375e3:425e3"))?;
+    let num = |x: &str| x.trim().parse::<f64>().map_err(|e| format!("{x:?} in {s:?}: {e}"));
+    Ok((num(a)?, num(b)?))
+}
+
+#[derive(Debug, Args)]
+pub struct CorridorArgs {
+    /// Mission file (TOML; see docs/mission-format.md). Its guidance is
+    /// replaced by constant lift up (bank 0) and lift down (bank 180°).
+    pub mission: PathBuf,
+    #[command(flatten)]
+    pub overrides: Overrides,
+    #[command(flatten)]
+    pub limits: LimitArgs,
+    /// Minimum apoapsis altitude after exit, m.
+    #[arg(long, value_name = "M", default_value_t = CorridorLimits::default().min_apoapsis_altitude_m)]
+    pub min_apoapsis_altitude_m: f64,
+    /// Also compute the target-apoapsis corridor (the lift-up and lift-down
+    /// angles whose apoapsis is this altitude, m).
+    #[arg(long, value_name = "M")]
+    pub target_apoapsis_altitude_m: Option<f64>,
+    /// Write the bound trajectories to FILE: one CSV (written atomically),
+    /// every output variable at every output step, with a first column
+    /// `trajectory` naming the bound (lift_up_upper_dynamic,
+    /// lift_up_lower_dynamic, lift_down_upper_dynamic,
+    /// lift_down_lower_dynamic, lift_up_target, lift_down_target) and a
+    /// second `entry_flight_path_angle_deg`.
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// Print the result as JSON instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub fn run(args: &CorridorArgs) -> Result<(), String> {
+    let mission = load(&args.mission, &args.overrides)?;
+    let limits = CorridorLimits {
+        min_apoapsis_altitude_m: args.min_apoapsis_altitude_m,
+        target_apoapsis_altitude_m: args.target_apoapsis_altitude_m,
+        ..args.limits.limits()
+    };
+    let c = corridor(&mission, &limits).map_err(|e| e.to_string())?;
+    if let Some(path) = &args.csv {
+        write_trajectories(path, &c.trajectories)?;
+    }
+    if args.json {
+        let bank = |b: &BankCorridor| {
+            json!({
+                "upper_dynamic_deg": b.upper_dynamic.map(|x| x.flight_path_angle_deg),
+                "lower_dynamic_deg": b.lower_dynamic.map(|x| x.flight_path_angle_deg),
+                "binding": {
+                    "upper_dynamic": b.upper_dynamic.map(|x| x.binding.key()),
+                    "lower_dynamic": b.lower_dynamic.map(|x| x.binding.key()),
+                },
+                "upper_dynamic": b.upper_dynamic.map(bound_json),
+                "lower_dynamic": b.lower_dynamic.map(bound_json),
+                "no_corridor_reason": b.no_corridor.map(|r| r.to_string()),
+                "trajectories_flown": b.trajectories_flown,
+            })
+        };
+        let target = c.target_apoapsis.map(|t| {
+            let angle = |a: Option<acaps_core::design::corridor::TargetAngle>| {
+                a.map(|a| json!({"flight_path_angle_deg": a.flight_path_angle_deg, "bracket_deg": a.bracket_deg, "apoapsis_altitude_m": a.apoapsis_altitude_m, "max_heat_rate_w_cm2": a.max_heat_rate_w_cm2, "max_g_load": a.max_g_load}))
+            };
+            json!({
+                "target_apoapsis_altitude_m": t.target_apoapsis_altitude_m,
+                "lift_up_deg": t.lift_up.map(|a| a.flight_path_angle_deg),
+                "lift_down_deg": t.lift_down.map(|a| a.flight_path_angle_deg),
+                "width_deg": t.width_deg,
+                "within_limits": t.within_limits,
+                "lift_up": angle(t.lift_up),
+                "lift_down": angle(t.lift_down),
+            })
+        });
+        let v = json!({
+            "limits": limits_json(&limits),
+            "lift_up": bank(&c.lift_up),
+            "lift_down": bank(&c.lift_down),
+            "corridor": c.corridor.map(|r| json!({"lower_deg": r.lower_deg, "upper_deg": r.upper_deg, "width_deg": r.width_deg})),
+            "no_corridor_reason": c.no_corridor.map(|r| r.to_string()),
+            "target_apoapsis": target,
+            "trajectories_flown": c.trajectories_flown,
+            "wall_time_s": c.wall_time_s,
+        });
+        println!("{}", serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?);
+    } else {
+        print!("{}", text(&mission.name, &c));
+        if let Some(path) = &args.csv {
+            println!("\nwrote {} bound trajectories to {}", c.trajectories.len(), path.display());
+        }
+    }
+    Ok(())
+}
+
+fn bound_json(b: Bound) -> Value {
+    json!({
+        "flight_path_angle_deg": b.flight_path_angle_deg,
+        "outside_deg": b.outside_deg,
+        "binding": b.binding.key(),
+        "apoapsis_altitude_m": b.apoapsis_altitude_m,
+        "max_heat_rate_w_cm2": b.max_heat_rate_w_cm2,
+        "max_g_load": b.max_g_load,
+    })
+}
+
+pub fn limits_json(l: &CorridorLimits) -> Value {
+    json!({
+        "max_heat_rate_w_cm2": l.max_heat_rate_w_cm2,
+        "max_g_load": l.max_g_load,
+        "min_apoapsis_altitude_m": l.min_apoapsis_altitude_m,
+        "tolerance_deg": l.tolerance_deg,
+        "search_interval_deg": l.search_interval_deg,
+    })
+}
+
+/// "−10.9166 deg" with as many decimals as the tolerance needs.
+pub fn deg(x: f64, tol: f64) -> String {
+    let decimals = (-tol.log10()).ceil().clamp(0.0, 12.0) as usize + 1;
+    format!("{x:.decimals$} deg")
+}
+
+pub fn km(a: Option<f64>) -> String {
+    a.map_or("open orbit".into(), |a| format!("{:.1} km", a / 1e3))
+}
+
+fn text(name: &str, c: &acaps_core::design::Corridor) -> String {
+    let l = &c.limits;
+    let tol = l.tolerance_deg;
+    let mut o = String::new();
+    let _ = writeln!(o, "acaps {} — corridor of \"{name}\"", env!("CARGO_PKG_VERSION"));
+    let _ = writeln!(
+        o,
+        "  limits: heat rate <= {} W/cm^2, g-load <= {} g0, apoapsis >= {:.1} km; tolerance {} deg; searched [{}, {}] deg",
+        l.max_heat_rate_w_cm2,
+        l.max_g_load,
+        l.min_apoapsis_altitude_m / 1e3,
+        tol,
+        l.search_interval_deg[0],
+        l.search_interval_deg[1]
+    );
+    for b in [&c.lift_up, &c.lift_down] {
+        let _ = writeln!(o, "\n  {} ({} trajectories)", b.bank, b.trajectories_flown);
+        for (what, bound) in [("upper dynamic", b.upper_dynamic), ("lower dynamic", b.lower_dynamic)] {
+            match bound {
+                Some(x) => {
+                    let _ = writeln!(
+                        o,
+                        "    {what:<14} {:>16}  bound by {} (apoapsis {}, peak {:.2} W/cm^2, {:.3} g0)",
+                        deg(x.flight_path_angle_deg, tol),
+                        x.binding,
+                        km(x.apoapsis_altitude_m),
+                        x.max_heat_rate_w_cm2,
+                        x.max_g_load
+                    );
+                }
+                None => {
+                    let _ = writeln!(o, "    {what:<14} {:>16}", "none");
+                }
+            }
+        }
+        if let Some(r) = b.no_corridor {
+            let _ = writeln!(o, "    no feasible angle: {r}");
+        }
+    }
+    match (&c.corridor, &c.no_corridor) {
+        (Some(r), _) => {
+            let _ = writeln!(
+                o,
+                "\n  corridor [{}, {}], width {}",
+                deg(r.lower_deg, tol),
+                deg(r.upper_deg, tol),
+                deg(r.width_deg, tol)
+            );
+        }
+        (None, Some(reason)) => {
+            let _ = writeln!(o, "\n  no corridor: {reason}");
+        }
+        (None, None) => {
+            let _ = writeln!(o, "\n  no corridor");
+        }
+    }
+    if let Some(t) = &c.target_apoapsis {
+        let _ = writeln!(o, "\n  target apoapsis {:.1} km", t.target_apoapsis_altitude_m / 1e3);
+        for (bank, a) in [("lift up", t.lift_up), ("lift down", t.lift_down)] {
+            match a {
+                Some(a) => {
+                    let _ = writeln!(
+                        o,
+                        "    {bank:<14} {:>16}  (apoapsis {}, peak {:.2} W/cm^2, {:.3} g0)",
+                        deg(a.flight_path_angle_deg, tol),
+                        km(a.apoapsis_altitude_m),
+                        a.max_heat_rate_w_cm2,
+                        a.max_g_load
+                    );
+                }
+                None => {
+                    let _ = writeln!(o, "    {bank:<14} none (the apoapsis jumps from above the target to no exit)");
+                }
+            }
+        }
+        match t.width_deg {
+            Some(w) => {
+                let _ = writeln!(o, "    width          {:>16}  ({})", deg(w, tol), if t.within_limits { "within the limits" } else { "a limit is exceeded at one end" });
+            }
+            None => {
+                let _ = writeln!(o, "    width          none");
+            }
+        }
+    }
+    let _ = writeln!(o, "\n  {} trajectories flown in {:.2} ms", c.trajectories_flown, c.wall_time_s * 1e3);
+    o
+}
+
+/// Writes bound trajectories to one CSV: `trajectory`,
+/// `entry_flight_path_angle_deg`, then the columns of `acaps simulate --csv`.
+pub fn write_trajectories(path: &Path, trajectories: &[BoundTrajectory]) -> Result<(), String> {
+    write_atomically(path, |w| {
+        use std::io::Write;
+        let mut header_done = false;
+        for t in trajectories {
+            let mut buf = Vec::new();
+            t.trajectory.write_csv(&mut buf)?;
+            let text = String::from_utf8_lossy(&buf);
+            let mut lines = text.lines();
+            let header = lines.next().unwrap_or_default();
+            if !header_done {
+                writeln!(w, "trajectory,entry_flight_path_angle_deg,{header}")?;
+                header_done = true;
+            }
+            for line in lines {
+                writeln!(w, "{},{},{line}", t.name, t.flight_path_angle_deg)?;
+            }
+        }
+        Ok(())
+    })
+}

@@ -1,0 +1,112 @@
+//! `acaps gamma`.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use acaps_core::design::gamma::GammaBank;
+use acaps_core::design::{gamma, ApoapsisWindow, GammaResult};
+use clap::Args;
+use serde_json::json;
+
+use crate::corridor::{deg, km, limits_json, parse_pair, write_trajectories, LimitArgs};
+use crate::simulate::load;
+use crate::Overrides;
+
+#[derive(Debug, Args)]
+pub struct GammaArgs {
+    /// Mission file (TOML; see docs/mission-format.md). Its guidance is
+    /// replaced by constant lift up (bank 0) and lift down (bank 180°).
+    pub mission: PathBuf,
+    /// Apoapsis altitude window after exit, m, as MIN:MAX.
+    #[arg(long, value_name = "MIN:MAX", value_parser = parse_pair)]
+    pub apoapsis_window_m: (f64, f64),
+    #[command(flatten)]
+    pub overrides: Overrides,
+    #[command(flatten)]
+    pub limits: LimitArgs,
+    /// Write the trajectories at the ends of each range to FILE: one CSV
+    /// (written atomically), every output variable at every output step,
+    /// with a first column `trajectory` (lift_up_steep, lift_up_shallow,
+    /// lift_down_steep, lift_down_shallow) and a second
+    /// `entry_flight_path_angle_deg`.
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// Print the result as JSON instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub fn run(args: &GammaArgs) -> Result<(), String> {
+    let mission = load(&args.mission, &args.overrides)?;
+    let window = ApoapsisWindow { min_m: args.apoapsis_window_m.0, max_m: args.apoapsis_window_m.1 };
+    let limits = args.limits.limits();
+    let g = gamma(&mission, window, &limits).map_err(|e| e.to_string())?;
+    if let Some(path) = &args.csv {
+        write_trajectories(path, &g.trajectories)?;
+    }
+    if args.json {
+        let bank = |b: &GammaBank| {
+            json!({
+                "converged": b.converged,
+                "flight_path_angle_deg": b.flight_path_angle_deg,
+                "apoapsis_altitude_m": b.apoapsis_altitude_m,
+                "binding": b.binding.map(|[s, h]| json!({"steep": s.key(), "shallow": h.key()})),
+                "miss_reason": b.miss.map(|m| m.to_string()),
+                "trajectories_flown": b.trajectories_flown,
+            })
+        };
+        let mut l = limits_json(&limits);
+        if let Some(o) = l.as_object_mut() {
+            o.remove("min_apoapsis_altitude_m");
+        }
+        let v = json!({
+            "apoapsis_window_m": [window.min_m, window.max_m],
+            "limits": l,
+            "lift_up": bank(&g.lift_up),
+            "lift_down": bank(&g.lift_down),
+            "trajectories_flown": g.trajectories_flown,
+            "wall_time_s": g.wall_time_s,
+        });
+        println!("{}", serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?);
+    } else {
+        print!("{}", text(&mission.name, &g));
+        if let Some(path) = &args.csv {
+            println!("\nwrote {} trajectories to {}", g.trajectories.len(), path.display());
+        }
+    }
+    Ok(())
+}
+
+fn text(name: &str, g: &GammaResult) -> String {
+    let l = &g.limits;
+    let tol = l.tolerance_deg;
+    let mut o = String::new();
+    let _ = writeln!(o, "acaps {} — gamma targeting of \"{name}\"", env!("CARGO_PKG_VERSION"));
+    let _ = writeln!(
+        o,
+        "  apoapsis window [{:.1}, {:.1}] km; heat rate <= {} W/cm^2, g-load <= {} g0; tolerance {} deg; searched [{}, {}] deg",
+        g.window.min_m / 1e3,
+        g.window.max_m / 1e3,
+        l.max_heat_rate_w_cm2,
+        l.max_g_load,
+        tol,
+        l.search_interval_deg[0],
+        l.search_interval_deg[1]
+    );
+    for b in [&g.lift_up, &g.lift_down] {
+        let [lo, hi] = b.flight_path_angle_deg;
+        let [alo, ahi] = b.apoapsis_altitude_m;
+        let _ = writeln!(o, "\n  {} ({} trajectories)", b.bank, b.trajectories_flown);
+        if b.converged {
+            let _ = writeln!(o, "    entry angles   [{}, {}]", deg(lo, tol), deg(hi, tol));
+            let _ = writeln!(o, "    apoapsis       {} to {}", km(alo), km(ahi));
+            if let Some([s, h]) = b.binding {
+                let _ = writeln!(o, "    bound by       {s} (steep end), {h} (shallow end)");
+            }
+        } else {
+            let _ = writeln!(o, "    not converged: {}", b.miss.map_or_else(String::new, |m| m.to_string()));
+        }
+    }
+    let _ = writeln!(o, "\n  {} trajectories flown in {:.2} ms", g.trajectories_flown, g.wall_time_s * 1e3);
+    o
+}
