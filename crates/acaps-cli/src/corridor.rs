@@ -17,13 +17,13 @@ use crate::Overrides;
 #[derive(Debug, Clone, Args)]
 pub struct LimitArgs {
     /// Maximum peak stagnation heat rate, W/cm² ("inf": no limit).
-    #[arg(long, value_name = "W_CM2", default_value_t = CorridorLimits::default().max_heat_rate_w_cm2)]
+    #[arg(long, value_name = "W_CM2", allow_hyphen_values = true, default_value_t = CorridorLimits::default().max_heat_rate_w_cm2)]
     pub max_heat_rate_w_cm2: f64,
     /// Maximum peak g-load, Earth g₀ ("inf": no limit).
-    #[arg(long, value_name = "G", default_value_t = CorridorLimits::default().max_g_load)]
+    #[arg(long, value_name = "G", allow_hyphen_values = true, default_value_t = CorridorLimits::default().max_g_load)]
     pub max_g: f64,
     /// Locate every bound to this accuracy in entry flight-path angle, degrees.
-    #[arg(long, value_name = "DEG", default_value_t = CorridorLimits::default().tolerance_deg)]
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true, default_value_t = CorridorLimits::default().tolerance_deg)]
     pub tolerance_deg: f64,
     /// Entry flight-path angles searched, degrees, as STEEP:SHALLOW.
     #[arg(long, value_name = "STEEP:SHALLOW", default_value = "-30:-2", value_parser = parse_pair, allow_hyphen_values = true)]
@@ -59,11 +59,11 @@ pub struct CorridorArgs {
     #[command(flatten)]
     pub limits: LimitArgs,
     /// Minimum apoapsis altitude after exit, m.
-    #[arg(long, value_name = "M", default_value_t = CorridorLimits::default().min_apoapsis_altitude_m)]
+    #[arg(long, value_name = "M", allow_hyphen_values = true, default_value_t = CorridorLimits::default().min_apoapsis_altitude_m)]
     pub min_apoapsis_altitude_m: f64,
     /// Also compute the target-apoapsis corridor (the lift-up and lift-down
     /// angles whose apoapsis is this altitude, m).
-    #[arg(long, value_name = "M")]
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
     pub target_apoapsis_altitude_m: Option<f64>,
     /// Write the bound trajectories to FILE: one CSV (written atomically),
     /// every output variable at every output step, with a first column
