@@ -10,6 +10,7 @@ use pyo3::prelude::*;
 
 mod compare;
 mod convert;
+mod design;
 mod html;
 mod mission;
 pub mod py_errors;
@@ -28,6 +29,10 @@ fn _acaps(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(simulate::sweep_flight_path_angle, m)?)?;
     m.add_class::<compare::PyComparison>()?;
     m.add_function(wrap_pyfunction!(compare::compare, m)?)?;
+    m.add_class::<design::PyCorridor>()?;
+    m.add_class::<design::PyGamma>()?;
+    m.add_function(wrap_pyfunction!(design::corridor, m)?)?;
+    m.add_function(wrap_pyfunction!(design::gamma, m)?)?;
     m.add_function(wrap_pyfunction!(mission::_mission_from_state, m)?)?;
     Ok(())
 }

@@ -63,6 +63,12 @@ impl PyMission {
         Self { inner: Arc::new(inner), table, source_name: self.source_name.clone(), base_dir: self.base_dir.clone() }
     }
 
+    /// A mission from an edited copy of this one's table, parsed and
+    /// validated by the core, with the same source and base directory.
+    pub(crate) fn reparsed(&self, py: Python<'_>, table: toml::Table) -> PyResult<Self> {
+        Self::from_table(py, table, self.source_name.clone(), self.base_dir.clone(), self.inner.source.clone())
+    }
+
     /// The table as written.
     pub(crate) fn table(&self) -> &toml::Table {
         &self.table

@@ -5,7 +5,8 @@
 //! ValueError
 //! └── acaps.AcapsError
 //!     ├── acaps.MissionError      a mission that cannot be loaded or is invalid
-//!     └── acaps.SimulationError   a valid mission whose flight failed
+//!     ├── acaps.SimulationError   a valid mission whose flight failed
+//!     └── acaps.DesignError       a corridor/gamma search that cannot be made
 //! ```
 //!
 //! The message is the core's `Display` text, unchanged. A `MissionError`
@@ -13,6 +14,7 @@
 //! `{"field", "value", "message"}` dicts, one per problem, in the core's order.
 
 use acaps_core::design::compare::CompareError;
+use acaps_core::design::DesignError as CoreDesignError;
 use acaps_core::mission::MissionError as CoreMissionError;
 use acaps_core::simulate::SimulationError as CoreSimulationError;
 use pyo3::create_exception;
@@ -37,6 +39,13 @@ create_exception!(
     SimulationError,
     AcapsError,
     "A valid mission whose flight could not be completed: a singular state (pole, vertical flight, zero speed), leaving the atmosphere table's range, or an integrator failure. The message is the core's."
+);
+
+create_exception!(
+    acaps,
+    DesignError,
+    AcapsError,
+    "A corridor or gamma search that cannot be made: an invalid limit (field, value and what is allowed) or a bound outside the search interval (widen it). The message is the core's."
 );
 
 /// A Python `MissionError` from the core's, with its `problems` attribute.
@@ -92,6 +101,18 @@ pub fn compare_error(py: Python<'_>, e: &CompareError) -> PyErr {
     }
 }
 
+/// A Python exception from a corridor/gamma error: a failed flight is a
+/// `SimulationError` (or `MissionError`), everything else a `DesignError`.
+/// The message is the core's.
+pub fn design_error(py: Python<'_>, e: &CoreDesignError) -> PyErr {
+    match e {
+        CoreDesignError::Simulation { source, .. } => {
+            simulation_error_prefixed(py, source, &format!("{e}").replace(&source.to_string(), ""))
+        }
+        other => DesignError::new_err(other.to_string()),
+    }
+}
+
 /// A `MissionError` with one problem the Python layer found before the core
 /// could see the input (a value that cannot be written as TOML), in the
 /// core's format: `source: 1 problem(s):\n  - field = value: message`.
@@ -113,5 +134,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("AcapsError", py.get_type::<AcapsError>())?;
     m.add("MissionError", py.get_type::<MissionError>())?;
     m.add("SimulationError", py.get_type::<SimulationError>())?;
+    m.add("DesignError", py.get_type::<DesignError>())?;
     Ok(())
 }

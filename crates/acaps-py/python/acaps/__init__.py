@@ -18,8 +18,12 @@ Conventions: SI units (names carry them: ``altitude_m``,
 north (90° = east), bank 0° lift up / 180° lift down / positive = left
 turn, speed and flight-path angle relative to the rotating planet.
 
-Errors: ``acaps.MissionError`` (invalid or unreadable mission) and
-``acaps.SimulationError`` (a flight that cannot be completed), both
+Design functions (MODEL.md §9): ``acaps.corridor(mission, ...)``,
+``acaps.gamma(mission, (min_m, max_m), ...)``, ``acaps.compare(mission, 2, 5)``.
+
+Errors: ``acaps.MissionError`` (invalid or unreadable mission),
+``acaps.SimulationError`` (a flight that cannot be completed) and
+``acaps.DesignError`` (a corridor/gamma search that cannot be made), all
 subclasses of ``acaps.AcapsError`` and of ``ValueError``, with the core's
 message.
 """
@@ -27,12 +31,17 @@ message.
 from ._acaps import (
     AcapsError,
     Comparison,
+    Corridor,
+    DesignError,
+    Gamma,
     Mission,
     MissionError,
     SimulationError,
     Trajectory,
     __version__,
     compare,
+    corridor,
+    gamma,
     simulate,
     simulate_batch,
     sweep_flight_path_angle,
@@ -42,12 +51,17 @@ from ._globe import globe
 __all__ = [
     "AcapsError",
     "Comparison",
+    "Corridor",
+    "DesignError",
+    "Gamma",
     "Mission",
     "MissionError",
     "SimulationError",
     "Trajectory",
     "__version__",
     "compare",
+    "corridor",
+    "gamma",
     "globe",
     "plot",
     "simulate",

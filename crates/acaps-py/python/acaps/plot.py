@@ -206,23 +206,32 @@ def controls(trajectories, *, labels: Optional[Sequence[str]] = None, title: Opt
 
 
 def corridor(result, *, title: Optional[str] = None):
-    """Altitude (km) against time of the four bound trajectories of an
-    :func:`acaps.corridor` result (lift up and lift down, each at its upper
-    and lower dynamic bound), the corridor and its width in the title.
+    """Altitude (km) against time of the bound trajectories of an
+    :func:`acaps.corridor` result: lift up (solid) and lift down (dashed),
+    each at its upper and lower dynamic bound (and at the target apoapsis
+    when one was asked, dotted), labelled with the entry angle and the
+    constraint that binds there; the corridor and its width in the title.
     Returns the Figure."""
-    bounds = result.bound_trajectories()
-    if not bounds:
+    trajectories = result.trajectories
+    if not trajectories:
         raise ValueError("this corridor result has no bound trajectories to plot")
     fig, ax = _figure(1, 1, title or _corridor_title(result), (10, 6))
     a = ax[0, 0]
-    styles = {"lift_up": "-", "lift_down": "--"}
-    for (lift, bound), t in bounds.items():
+    colours = {"upper_dynamic": "tab:blue", "lower_dynamic": "tab:red", "target": "tab:green"}
+    for name, t in trajectories.items():
+        lift, bound = ("lift_up", name[len("lift_up_"):]) if name.startswith("lift_up_") else ("lift_down", name[len("lift_down_"):])
         angle = t.mission.entry["flight_path_angle_deg"]
-        a.plot(t.time_s, t.altitude_m / 1e3, ls=styles.get(lift, "-"),
-               label=f"{lift.replace('_', ' ')}, {bound.replace('_', ' ')}: γ {angle:.3f}°")
+        if bound == "target":
+            why = "target apoapsis"
+        else:
+            why = getattr(result, lift)["binding"][bound].replace("_", " ")
+        a.plot(t.time_s, t.altitude_m / 1e3, color=colours.get(bound, "0.3"),
+               ls="-" if lift == "lift_up" else "--", lw=1.5 if bound != "target" else 1.0,
+               label=f"{lift.replace('_', ' ')}, {bound.replace('_', ' ')}: γ {angle:.3f}° ({why})")
     a.set_ylabel("altitude (km)")
-    a.legend(fontsize="small", loc="upper right")
     _finish(fig, ax, [None], [""])
+    handles, names = a.get_legend_handles_labels()
+    fig.legend(handles, names, loc="outside lower center", ncols=2, fontsize="small")
     return fig
 
 
@@ -239,7 +248,8 @@ def compare(result, *, title: Optional[str] = None):
     g-load against time. Returns the Figure."""
     a, b = result.trajectory_a, result.trajectory_b
     labels = [result.label_a, result.label_b]
-    fig, ax = _figure(2, 3, title or "Comparison: " + " vs ".join(labels), (13, 7))
+    short = [label.split(":")[0] for label in labels]
+    fig, ax = _figure(2, 3, title or f"{result.mission}: {short[0]} vs {short[1]}", (13, 7))
     for t, label, ls in ((a, labels[0], "-"), (b, labels[1], "--")):
         ax[0, 0].plot(t.time_s, t.altitude_m / 1e3, ls=ls, label=label)
         ax[0, 1].plot(t.time_s, t.speed_m_s, ls=ls, label=label)
