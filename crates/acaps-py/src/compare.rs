@@ -4,7 +4,9 @@
 
 use std::sync::Arc;
 
-use acaps_core::design::compare::{compare as core_compare, CompareOptions, Comparison, Configuration};
+use acaps_core::design::compare::{
+    compare as core_compare, CompareOptions, Comparison, Configuration,
+};
 use acaps_core::mission::Mission as CoreMission;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -133,7 +135,9 @@ impl PyComparison {
     /// `configuration` column, a or b). Returns the text.
     fn to_csv(&self) -> PyResult<String> {
         let mut buf = Vec::new();
-        self.inner.write_csv(&mut buf).map_err(|e| pyo3::exceptions::PyOSError::new_err(e.to_string()))?;
+        self.inner
+            .write_csv(&mut buf)
+            .map_err(|e| pyo3::exceptions::PyOSError::new_err(e.to_string()))?;
         String::from_utf8(buf).map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))
     }
 
@@ -156,17 +160,47 @@ impl PyComparison {
         let s = &c.summary;
         let (sa, sb) = (&c.a.trajectory.summary, &c.b.trajectory.summary);
         let apo = |x: &acaps_core::simulate::Summary| {
-            x.orbit.and_then(|o| o.apoapsis_altitude_m).map_or("—".to_string(), |v| format!("{:.1} km", v / 1e3))
+            x.orbit
+                .and_then(|o| o.apoapsis_altitude_m)
+                .map_or("—".to_string(), |v| format!("{:.1} km", v / 1e3))
         };
         let rows = vec![
             ("A", c.a.label.clone()),
             ("B", c.b.label.clone()),
-            ("minimum altitude A / B / B − A", format!("{:.1} / {:.1} / {:+.1} m", sa.min_altitude_m, sb.min_altitude_m, s.min_altitude_m)),
-            ("peak g-load A / B / B − A", format!("{:.4} / {:.4} / {:+.4} g₀", sa.max_g_load, sb.max_g_load, s.max_g_load)),
-            ("peak heat rate A / B / B − A", format!("{:.3} / {:.3} / {:+.3} W/cm²", sa.max_heat_rate_w_cm2, sb.max_heat_rate_w_cm2, s.max_heat_rate_w_cm2)),
+            (
+                "minimum altitude A / B / B − A",
+                format!(
+                    "{:.1} / {:.1} / {:+.1} m",
+                    sa.min_altitude_m, sb.min_altitude_m, s.min_altitude_m
+                ),
+            ),
+            (
+                "peak g-load A / B / B − A",
+                format!(
+                    "{:.4} / {:.4} / {:+.4} g₀",
+                    sa.max_g_load, sb.max_g_load, s.max_g_load
+                ),
+            ),
+            (
+                "peak heat rate A / B / B − A",
+                format!(
+                    "{:.3} / {:.3} / {:+.3} W/cm²",
+                    sa.max_heat_rate_w_cm2, sb.max_heat_rate_w_cm2, s.max_heat_rate_w_cm2
+                ),
+            ),
             ("apoapsis A / B", format!("{} / {}", apo(sa), apo(sb))),
-            ("run time A / B (median)", format!("{:.3} / {:.3} ms", c.a.run_time.median_s * 1e3, c.b.run_time.median_s * 1e3)),
-            ("common grid", format!("{} points to {:.1} s", c.grid.points, c.grid.end_s)),
+            (
+                "run time A / B (median)",
+                format!(
+                    "{:.3} / {:.3} ms",
+                    c.a.run_time.median_s * 1e3,
+                    c.b.run_time.median_s * 1e3
+                ),
+            ),
+            (
+                "common grid",
+                format!("{} points to {:.1} s", c.grid.points, c.grid.end_s),
+            ),
         ];
         html::table(&format!("Comparison of {}", self.name), &rows)
     }
@@ -174,20 +208,29 @@ impl PyComparison {
 
 /// One side of a comparison: a fidelity degree applied to the base mission,
 /// or a full mission.
-fn configuration(py: Python<'_>, base: &Bound<'_, PyMission>, side: &Bound<'_, PyAny>, which: &str) -> PyResult<PyMission> {
+fn configuration(
+    py: Python<'_>,
+    base: &Bound<'_, PyMission>,
+    side: &Bound<'_, PyAny>,
+    which: &str,
+) -> PyResult<PyMission> {
     if let Ok(m) = side.cast::<PyMission>() {
         let m = m.get();
         return Ok(m.with_core(CoreMission::clone(&m.inner), m.table().clone()));
     }
     let degree: u8 = side.extract().map_err(|_| {
-        pyo3::exceptions::PyTypeError::new_err(format!("{which}: expected a fidelity degree (int 1–5) or an acaps.Mission"))
+        pyo3::exceptions::PyTypeError::new_err(format!(
+            "{which}: expected a fidelity degree (int 1–5) or an acaps.Mission"
+        ))
     })?;
     let base = base.get();
     let mut core = CoreMission::clone(&base.inner);
     core.set_fidelity(degree)
         .map_err(|e| py_errors::mission_error_prefixed(py, &e, &format!("{which}: ")))?;
     let mut table = base.table().clone();
-    let sim = table.entry("simulation").or_insert_with(|| toml::Value::Table(toml::Table::new()));
+    let sim = table
+        .entry("simulation")
+        .or_insert_with(|| toml::Value::Table(toml::Table::new()));
     if let toml::Value::Table(t) = sim {
         for key in ["gravity", "rotating", "atmosphere"] {
             t.remove(key);
@@ -218,10 +261,26 @@ pub fn compare(
     let ma = configuration(py, mission, a, "a")?;
     let mb = configuration(py, mission, b, "b")?;
     crate::simulate::options(periapsis_altitude_m, true, &ma.inner)?;
-    let options = CompareOptions { timing_runs: timing_runs.max(1), periapsis_altitude_m };
+    let options = CompareOptions {
+        timing_runs: timing_runs.max(1),
+        periapsis_altitude_m,
+    };
     let (ca, cb) = (Arc::clone(&ma.inner), Arc::clone(&mb.inner));
-    let c = py.detach(|| core_compare(&ca, &cb, &options)).map_err(|e| py_errors::compare_error(py, &e))?;
-    let ta = Py::new(py, PyTrajectory::new(c.a.trajectory.clone(), Py::new(py, ma)?))?;
-    let tb = Py::new(py, PyTrajectory::new(c.b.trajectory.clone(), Py::new(py, mb)?))?;
-    Ok(PyComparison { inner: Arc::new(c), name: mission.get().inner.name.clone(), trajectory_a: ta, trajectory_b: tb })
+    let c = py
+        .detach(|| core_compare(&ca, &cb, &options))
+        .map_err(|e| py_errors::compare_error(py, &e))?;
+    let ta = Py::new(
+        py,
+        PyTrajectory::new(c.a.trajectory.clone(), Py::new(py, ma)?),
+    )?;
+    let tb = Py::new(
+        py,
+        PyTrajectory::new(c.b.trajectory.clone(), Py::new(py, mb)?),
+    )?;
+    Ok(PyComparison {
+        inner: Arc::new(c),
+        name: mission.get().inner.name.clone(),
+        trajectory_a: ta,
+        trajectory_b: tb,
+    })
 }

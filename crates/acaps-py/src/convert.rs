@@ -26,8 +26,15 @@ fn join(prefix: &str, key: &str) -> String {
 }
 
 fn unwritable(field: &str, obj: &Bound<'_, PyAny>, message: impl Into<String>) -> Unwritable {
-    let value = obj.repr().map(|r| r.to_string()).unwrap_or_else(|_| "?".into());
-    Unwritable { field: field.to_string(), value, message: message.into() }
+    let value = obj
+        .repr()
+        .map(|r| r.to_string())
+        .unwrap_or_else(|_| "?".into());
+    Unwritable {
+        field: field.to_string(),
+        value,
+        message: message.into(),
+    }
 }
 
 /// A Python value as a TOML value; `None` for Python `None` (the key is
@@ -43,14 +50,20 @@ pub fn py_to_toml(obj: &Bound<'_, PyAny>, field: &str) -> Result<Option<toml::Va
     if obj.is_instance_of::<PyInt>() {
         return match obj.extract::<i64>() {
             Ok(i) => Ok(Some(toml::Value::Integer(i))),
-            Err(_) => Err(unwritable(field, obj, "integer out of the 64-bit range of TOML")),
+            Err(_) => Err(unwritable(
+                field,
+                obj,
+                "integer out of the 64-bit range of TOML",
+            )),
         };
     }
     if let Ok(f) = obj.cast::<PyFloat>() {
         return Ok(Some(toml::Value::Float(f.value())));
     }
     if let Ok(s) = obj.cast::<PyString>() {
-        let text = s.to_str().map_err(|_| unwritable(field, obj, "not valid UTF-8 text"))?;
+        let text = s
+            .to_str()
+            .map_err(|_| unwritable(field, obj, "not valid UTF-8 text"))?;
         return Ok(Some(toml::Value::String(text.to_string())));
     }
     if let Ok(d) = obj.cast::<PyDict>() {
@@ -58,12 +71,22 @@ pub fn py_to_toml(obj: &Bound<'_, PyAny>, field: &str) -> Result<Option<toml::Va
     }
     if obj.is_instance_of::<PyList>() || obj.is_instance_of::<PyTuple>() {
         let mut items = Vec::new();
-        for (i, item) in obj.try_iter().map_err(|_| unwritable(field, obj, "cannot iterate"))?.enumerate() {
+        for (i, item) in obj
+            .try_iter()
+            .map_err(|_| unwritable(field, obj, "cannot iterate"))?
+            .enumerate()
+        {
             let item_field = format!("{field}[{i}]");
             let item = item.map_err(|_| unwritable(&item_field, obj, "cannot iterate"))?;
             match py_to_toml(&item, &item_field)? {
                 Some(v) => items.push(v),
-                None => return Err(unwritable(&item_field, &item, "None cannot be an element of an array")),
+                None => {
+                    return Err(unwritable(
+                        &item_field,
+                        &item,
+                        "None cannot be an element of an array",
+                    ))
+                }
             }
         }
         return Ok(Some(toml::Value::Array(items)));
@@ -75,7 +98,11 @@ pub fn py_to_toml(obj: &Bound<'_, PyAny>, field: &str) -> Result<Option<toml::Va
             return py_to_toml(&plain, field);
         }
     }
-    let type_name = obj.get_type().name().map(|n| n.to_string()).unwrap_or_else(|_| "?".into());
+    let type_name = obj
+        .get_type()
+        .name()
+        .map(|n| n.to_string())
+        .unwrap_or_else(|_| "?".into());
     Err(unwritable(
         field,
         obj,
@@ -163,16 +190,24 @@ pub fn json_to_py<'py>(py: Python<'py>, v: &serde_json::Value) -> PyResult<Bound
 
 /// Any serde-serialisable core value as a Python object, through the same
 /// JSON representation the CLI prints.
-pub fn serde_to_py<'py, T: serde::Serialize>(py: Python<'py>, value: &T) -> PyResult<Bound<'py, PyAny>> {
-    let json = serde_json::to_value(value)
-        .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(format!("internal error, please report: {e}")))?;
+pub fn serde_to_py<'py, T: serde::Serialize>(
+    py: Python<'py>,
+    value: &T,
+) -> PyResult<Bound<'py, PyAny>> {
+    let json = serde_json::to_value(value).map_err(|e| {
+        pyo3::exceptions::PyRuntimeError::new_err(format!("internal error, please report: {e}"))
+    })?;
     json_to_py(py, &json)
 }
 
 /// Merges `update` into `base` (the semantics of `Mission.replace`): a dict
 /// merges into an existing table key by key (recursively), `None` removes a
 /// key, anything else replaces the value.
-pub fn merge(base: &mut toml::Table, update: &Bound<'_, PyDict>, prefix: &str) -> Result<(), Unwritable> {
+pub fn merge(
+    base: &mut toml::Table,
+    update: &Bound<'_, PyDict>,
+    prefix: &str,
+) -> Result<(), Unwritable> {
     for (k, v) in update.iter() {
         let Ok(key) = k.cast::<PyString>() else {
             return Err(unwritable(prefix, &k, "keys must be strings"));
@@ -183,7 +218,9 @@ pub fn merge(base: &mut toml::Table, update: &Bound<'_, PyDict>, prefix: &str) -
             base.remove(&key);
             continue;
         }
-        if let (Ok(d), Some(toml::Value::Table(existing))) = (v.cast::<PyDict>(), base.get_mut(&key)) {
+        if let (Ok(d), Some(toml::Value::Table(existing))) =
+            (v.cast::<PyDict>(), base.get_mut(&key))
+        {
             merge(existing, d, &field)?;
             continue;
         }

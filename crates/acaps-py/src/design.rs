@@ -4,9 +4,14 @@
 
 use std::sync::Arc;
 
-use acaps_core::design::corridor::{BankCorridor, Bound as CoreBound, BoundTrajectory, TargetAngle};
+use acaps_core::design::corridor::{
+    BankCorridor, Bound as CoreBound, BoundTrajectory, TargetAngle,
+};
 use acaps_core::design::gamma::GammaBank;
-use acaps_core::design::{corridor as core_corridor, gamma as core_gamma, ApoapsisWindow, Bank, Corridor, CorridorLimits, GammaResult};
+use acaps_core::design::{
+    corridor as core_corridor, gamma as core_gamma, ApoapsisWindow, Bank, Corridor, CorridorLimits,
+    GammaResult,
+};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
@@ -15,11 +20,11 @@ use crate::mission::PyMission;
 use crate::py_errors;
 use crate::trajectory::PyTrajectory;
 
-fn opt_f(v: Option<f64>) -> Option<f64> {
-    v
-}
-
-fn limits_dict<'py>(py: Python<'py>, l: &CorridorLimits, with_min_apoapsis: bool) -> PyResult<Bound<'py, PyDict>> {
+fn limits_dict<'py>(
+    py: Python<'py>,
+    l: &CorridorLimits,
+    with_min_apoapsis: bool,
+) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("max_heat_rate_w_cm2", l.max_heat_rate_w_cm2)?;
     d.set_item("max_g_load", l.max_g_load)?;
@@ -36,7 +41,7 @@ fn bound_dict<'py>(py: Python<'py>, b: &CoreBound) -> PyResult<Bound<'py, PyDict
     d.set_item("flight_path_angle_deg", b.flight_path_angle_deg)?;
     d.set_item("outside_deg", b.outside_deg)?;
     d.set_item("binding", b.binding.key())?;
-    d.set_item("apoapsis_altitude_m", opt_f(b.apoapsis_altitude_m))?;
+    d.set_item("apoapsis_altitude_m", b.apoapsis_altitude_m)?;
     d.set_item("max_heat_rate_w_cm2", b.max_heat_rate_w_cm2)?;
     d.set_item("max_g_load", b.max_g_load)?;
     Ok(d)
@@ -44,14 +49,32 @@ fn bound_dict<'py>(py: Python<'py>, b: &CoreBound) -> PyResult<Bound<'py, PyDict
 
 fn bank_corridor_dict<'py>(py: Python<'py>, b: &BankCorridor) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
-    d.set_item("upper_dynamic_deg", b.upper_dynamic.map(|x| x.flight_path_angle_deg))?;
-    d.set_item("lower_dynamic_deg", b.lower_dynamic.map(|x| x.flight_path_angle_deg))?;
+    d.set_item(
+        "upper_dynamic_deg",
+        b.upper_dynamic.map(|x| x.flight_path_angle_deg),
+    )?;
+    d.set_item(
+        "lower_dynamic_deg",
+        b.lower_dynamic.map(|x| x.flight_path_angle_deg),
+    )?;
     let binding = PyDict::new(py);
     binding.set_item("upper_dynamic", b.upper_dynamic.map(|x| x.binding.key()))?;
     binding.set_item("lower_dynamic", b.lower_dynamic.map(|x| x.binding.key()))?;
     d.set_item("binding", binding)?;
-    d.set_item("upper_dynamic", b.upper_dynamic.as_ref().map(|x| bound_dict(py, x)).transpose()?)?;
-    d.set_item("lower_dynamic", b.lower_dynamic.as_ref().map(|x| bound_dict(py, x)).transpose()?)?;
+    d.set_item(
+        "upper_dynamic",
+        b.upper_dynamic
+            .as_ref()
+            .map(|x| bound_dict(py, x))
+            .transpose()?,
+    )?;
+    d.set_item(
+        "lower_dynamic",
+        b.lower_dynamic
+            .as_ref()
+            .map(|x| bound_dict(py, x))
+            .transpose()?,
+    )?;
     d.set_item("no_corridor_reason", b.no_corridor.map(|r| r.to_string()))?;
     d.set_item("trajectories_flown", b.trajectories_flown)?;
     Ok(d)
@@ -70,13 +93,27 @@ fn target_angle_dict<'py>(py: Python<'py>, a: &TargetAngle) -> PyResult<Bound<'p
 /// The mission a bound trajectory flew: `base` with constant lift up/down
 /// (a schedule keeps its nodes with the bank replaced, as the core's
 /// searches do) and the entry angle, re-validated by the core.
-fn bound_mission(py: Python<'_>, base: &PyMission, bank: Bank, gamma_deg: f64) -> PyResult<PyMission> {
+fn bound_mission(
+    py: Python<'_>,
+    base: &PyMission,
+    bank: Bank,
+    gamma_deg: f64,
+) -> PyResult<PyMission> {
     let bank_deg = bank.bank_rad().to_degrees();
     let mut table = base.table().clone();
-    if let toml::Value::Table(entry) = table.entry("entry").or_insert_with(|| toml::Value::Table(toml::Table::new())) {
-        entry.insert("flight_path_angle_deg".into(), toml::Value::Float(gamma_deg));
+    if let toml::Value::Table(entry) = table
+        .entry("entry")
+        .or_insert_with(|| toml::Value::Table(toml::Table::new()))
+    {
+        entry.insert(
+            "flight_path_angle_deg".into(),
+            toml::Value::Float(gamma_deg),
+        );
     }
-    if let toml::Value::Table(g) = table.entry("guidance").or_insert_with(|| toml::Value::Table(toml::Table::new())) {
+    if let toml::Value::Table(g) = table
+        .entry("guidance")
+        .or_insert_with(|| toml::Value::Table(toml::Table::new()))
+    {
         match g.get_mut("schedule") {
             Some(toml::Value::Array(nodes)) => {
                 for n in nodes {
@@ -93,11 +130,18 @@ fn bound_mission(py: Python<'_>, base: &PyMission, bank: Bank, gamma_deg: f64) -
     base.reparsed(py, table)
 }
 
-fn trajectories_dict<'py>(py: Python<'py>, base: &PyMission, list: Vec<BoundTrajectory>) -> PyResult<Py<PyDict>> {
+fn trajectories_dict<'py>(
+    py: Python<'py>,
+    base: &PyMission,
+    list: Vec<BoundTrajectory>,
+) -> PyResult<Py<PyDict>> {
     let d = PyDict::new(py);
     for bt in list {
         let m = bound_mission(py, base, bt.bank, bt.flight_path_angle_deg)?;
-        d.set_item(&bt.name, Py::new(py, PyTrajectory::new(bt.trajectory, Py::new(py, m)?))?)?;
+        d.set_item(
+            &bt.name,
+            Py::new(py, PyTrajectory::new(bt.trajectory, Py::new(py, m)?))?,
+        )?;
     }
     Ok(d.unbind())
 }
@@ -175,11 +219,26 @@ impl PyCorridor {
                 let d = PyDict::new(py);
                 d.set_item("target_apoapsis_altitude_m", t.target_apoapsis_altitude_m)?;
                 d.set_item("lift_up_deg", t.lift_up.map(|a| a.flight_path_angle_deg))?;
-                d.set_item("lift_down_deg", t.lift_down.map(|a| a.flight_path_angle_deg))?;
+                d.set_item(
+                    "lift_down_deg",
+                    t.lift_down.map(|a| a.flight_path_angle_deg),
+                )?;
                 d.set_item("width_deg", t.width_deg)?;
                 d.set_item("within_limits", t.within_limits)?;
-                d.set_item("lift_up", t.lift_up.as_ref().map(|a| target_angle_dict(py, a)).transpose()?)?;
-                d.set_item("lift_down", t.lift_down.as_ref().map(|a| target_angle_dict(py, a)).transpose()?)?;
+                d.set_item(
+                    "lift_up",
+                    t.lift_up
+                        .as_ref()
+                        .map(|a| target_angle_dict(py, a))
+                        .transpose()?,
+                )?;
+                d.set_item(
+                    "lift_down",
+                    t.lift_down
+                        .as_ref()
+                        .map(|a| target_angle_dict(py, a))
+                        .transpose()?,
+                )?;
                 Ok(d)
             })
             .transpose()
@@ -200,7 +259,10 @@ impl PyCorridor {
     /// The trajectories at the bounds, by name (a new dict).
     #[getter]
     fn trajectories<'py>(&self, py: Python<'py>) -> Bound<'py, PyDict> {
-        self.trajectories.bind(py).copy().unwrap_or_else(|_| PyDict::new(py))
+        self.trajectories
+            .bind(py)
+            .copy()
+            .unwrap_or_else(|_| PyDict::new(py))
     }
 
     /// Everything as one dict, the structure of `acaps corridor --json`.
@@ -220,34 +282,70 @@ impl PyCorridor {
     fn __repr__(&self) -> String {
         let c = &*self.inner;
         let range = match (&c.corridor, &c.no_corridor) {
-            (Some(r), _) => format!("corridor [{:.4}°, {:.4}°], width {:.4}°", r.lower_deg, r.upper_deg, r.width_deg),
+            (Some(r), _) => format!(
+                "corridor [{:.4}°, {:.4}°], width {:.4}°",
+                r.lower_deg, r.upper_deg, r.width_deg
+            ),
             (None, Some(why)) => format!("no corridor: {why}"),
             (None, None) => "no corridor".to_string(),
         };
-        format!("<Corridor {range}; {} trajectories in {:.2} ms>", c.trajectories_flown, c.wall_time_s * 1e3)
+        format!(
+            "<Corridor {range}; {} trajectories in {:.2} ms>",
+            c.trajectories_flown,
+            c.wall_time_s * 1e3
+        )
     }
 
     fn _repr_html_(&self) -> String {
         let c = &*self.inner;
         let mut rows: Vec<(&str, String)> = Vec::new();
         let b = |x: Option<CoreBound>| {
-            x.map_or("—".to_string(), |x| format!("{:.4}° (bound by {})", x.flight_path_angle_deg, x.binding))
+            x.map_or("—".to_string(), |x| {
+                format!("{:.4}° (bound by {})", x.flight_path_angle_deg, x.binding)
+            })
         };
-        rows.push(("lift up: upper / lower dynamic", format!("{} / {}", b(c.lift_up.upper_dynamic), b(c.lift_up.lower_dynamic))));
-        rows.push(("lift down: upper / lower dynamic", format!("{} / {}", b(c.lift_down.upper_dynamic), b(c.lift_down.lower_dynamic))));
-        rows.push(("corridor", match (&c.corridor, &c.no_corridor) {
-            (Some(r), _) => format!("[{:.4}°, {:.4}°], width {:.4}°", r.lower_deg, r.upper_deg, r.width_deg),
-            (None, Some(why)) => format!("none: {why}"),
-            (None, None) => "none".into(),
-        }));
+        rows.push((
+            "lift up: upper / lower dynamic",
+            format!(
+                "{} / {}",
+                b(c.lift_up.upper_dynamic),
+                b(c.lift_up.lower_dynamic)
+            ),
+        ));
+        rows.push((
+            "lift down: upper / lower dynamic",
+            format!(
+                "{} / {}",
+                b(c.lift_down.upper_dynamic),
+                b(c.lift_down.lower_dynamic)
+            ),
+        ));
+        rows.push((
+            "corridor",
+            match (&c.corridor, &c.no_corridor) {
+                (Some(r), _) => format!(
+                    "[{:.4}°, {:.4}°], width {:.4}°",
+                    r.lower_deg, r.upper_deg, r.width_deg
+                ),
+                (None, Some(why)) => format!("none: {why}"),
+                (None, None) => "none".into(),
+            },
+        ));
         if let Some(t) = &c.target_apoapsis {
-            rows.push(("target-apoapsis corridor", format!(
-                "{:.1} km: {}",
-                t.target_apoapsis_altitude_m / 1e3,
-                t.width_deg.map_or("—".to_string(), |w| format!("width {w:.4}°"))
-            )));
+            rows.push((
+                "target-apoapsis corridor",
+                format!(
+                    "{:.1} km: {}",
+                    t.target_apoapsis_altitude_m / 1e3,
+                    t.width_deg
+                        .map_or("—".to_string(), |w| format!("width {w:.4}°"))
+                ),
+            ));
         }
-        rows.push(("trajectories flown", format!("{} in {:.2} ms", c.trajectories_flown, c.wall_time_s * 1e3)));
+        rows.push((
+            "trajectories flown",
+            format!("{} in {:.2} ms", c.trajectories_flown, c.wall_time_s * 1e3),
+        ));
         html::table("Entry corridor", &rows)
     }
 }
@@ -330,13 +428,19 @@ impl PyGamma {
     /// The trajectories at the ends of each range, by name (a new dict).
     #[getter]
     fn trajectories<'py>(&self, py: Python<'py>) -> Bound<'py, PyDict> {
-        self.trajectories.bind(py).copy().unwrap_or_else(|_| PyDict::new(py))
+        self.trajectories
+            .bind(py)
+            .copy()
+            .unwrap_or_else(|_| PyDict::new(py))
     }
 
     /// Everything as one dict, the structure of `acaps gamma --json`.
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let d = PyDict::new(py);
-        d.set_item("apoapsis_window_m", PyList::new(py, self.apoapsis_window_m())?)?;
+        d.set_item(
+            "apoapsis_window_m",
+            PyList::new(py, self.apoapsis_window_m())?,
+        )?;
         d.set_item("limits", self.limits(py)?)?;
         d.set_item("lift_up", self.lift_up(py)?)?;
         d.set_item("lift_down", self.lift_down(py)?)?;
@@ -349,7 +453,10 @@ impl PyGamma {
         let g = &*self.inner;
         let bank = |b: &GammaBank| {
             if b.converged {
-                format!("{} [{:.4}°, {:.4}°]", b.bank, b.flight_path_angle_deg[0], b.flight_path_angle_deg[1])
+                format!(
+                    "{} [{:.4}°, {:.4}°]",
+                    b.bank, b.flight_path_angle_deg[0], b.flight_path_angle_deg[1]
+                )
             } else {
                 format!("{} not converged", b.bank)
             }
@@ -373,14 +480,27 @@ impl PyGamma {
             if b.converged {
                 format!("[{lo:.4}°, {hi:.4}°], apoapsis {} to {}", km(alo), km(ahi))
             } else {
-                format!("not converged: {}", b.miss.map_or_else(String::new, |m| m.to_string()))
+                format!(
+                    "not converged: {}",
+                    b.miss.map_or_else(String::new, |m| m.to_string())
+                )
             }
         };
         let rows = vec![
-            ("apoapsis window", format!("[{:.1}, {:.1}] km", g.window.min_m / 1e3, g.window.max_m / 1e3)),
+            (
+                "apoapsis window",
+                format!(
+                    "[{:.1}, {:.1}] km",
+                    g.window.min_m / 1e3,
+                    g.window.max_m / 1e3
+                ),
+            ),
             ("lift up", bank(&g.lift_up)),
             ("lift down", bank(&g.lift_down)),
-            ("trajectories flown", format!("{} in {:.2} ms", g.trajectories_flown, g.wall_time_s * 1e3)),
+            (
+                "trajectories flown",
+                format!("{} in {:.2} ms", g.trajectories_flown, g.wall_time_s * 1e3),
+            ),
         ];
         html::table("Gamma targeting", &rows)
     }
@@ -421,6 +541,7 @@ fn limits_from(
 /// interval, `acaps.SimulationError` if a flight fails.
 #[pyfunction]
 #[pyo3(signature = (mission, *, max_heat_rate_w_cm2=100.0, max_g_load=10.0, min_apoapsis_altitude_m=125e3, target_apoapsis_altitude_m=None, tolerance_deg=1e-3, search_interval_deg=(-30.0, -2.0)))]
+#[allow(clippy::too_many_arguments)] // the keyword arguments of the Python function
 pub fn corridor(
     py: Python<'_>,
     mission: &Bound<'_, PyMission>,
@@ -431,12 +552,24 @@ pub fn corridor(
     tolerance_deg: f64,
     search_interval_deg: (f64, f64),
 ) -> PyResult<PyCorridor> {
-    let limits = limits_from(max_heat_rate_w_cm2, max_g_load, min_apoapsis_altitude_m, target_apoapsis_altitude_m, tolerance_deg, search_interval_deg);
+    let limits = limits_from(
+        max_heat_rate_w_cm2,
+        max_g_load,
+        min_apoapsis_altitude_m,
+        target_apoapsis_altitude_m,
+        tolerance_deg,
+        search_interval_deg,
+    );
     let base = mission.get();
     let core = Arc::clone(&base.inner);
-    let mut c = py.detach(|| core_corridor(&core, &limits)).map_err(|e| py_errors::design_error(py, &e))?;
+    let mut c = py
+        .detach(|| core_corridor(&core, &limits))
+        .map_err(|e| py_errors::design_error(py, &e))?;
     let trajectories = trajectories_dict(py, base, std::mem::take(&mut c.trajectories))?;
-    Ok(PyCorridor { inner: Arc::new(c), trajectories })
+    Ok(PyCorridor {
+        inner: Arc::new(c),
+        trajectories,
+    })
 }
 
 /// The entry flight-path angles whose apoapsis after exit lies in
@@ -465,10 +598,18 @@ pub fn gamma(
         tolerance_deg,
         search_interval_deg,
     );
-    let window = ApoapsisWindow { min_m: apoapsis_window_m.0, max_m: apoapsis_window_m.1 };
+    let window = ApoapsisWindow {
+        min_m: apoapsis_window_m.0,
+        max_m: apoapsis_window_m.1,
+    };
     let base = mission.get();
     let core = Arc::clone(&base.inner);
-    let mut g = py.detach(|| core_gamma(&core, window, &limits)).map_err(|e| py_errors::design_error(py, &e))?;
+    let mut g = py
+        .detach(|| core_gamma(&core, window, &limits))
+        .map_err(|e| py_errors::design_error(py, &e))?;
     let trajectories = trajectories_dict(py, base, std::mem::take(&mut g.trajectories))?;
-    Ok(PyGamma { inner: Arc::new(g), trajectories })
+    Ok(PyGamma {
+        inner: Arc::new(g),
+        trajectories,
+    })
 }

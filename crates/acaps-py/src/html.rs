@@ -19,9 +19,16 @@ pub fn escape(s: &str) -> String {
 /// A two-column table with a caption.
 pub fn table(caption: &str, rows: &[(&str, String)]) -> String {
     let mut o = String::from("<table class=\"acaps\">");
-    o.push_str(&format!("<caption style=\"text-align:left;font-weight:bold\">{}</caption>", escape(caption)));
+    o.push_str(&format!(
+        "<caption style=\"text-align:left;font-weight:bold\">{}</caption>",
+        escape(caption)
+    ));
     for (k, v) in rows {
-        o.push_str(&format!("<tr><th style=\"text-align:left\">{}</th><td style=\"text-align:left\">{}</td></tr>", escape(k), escape(v)));
+        o.push_str(&format!(
+            "<tr><th style=\"text-align:left\">{}</th><td style=\"text-align:left\">{}</td></tr>",
+            escape(k),
+            escape(v)
+        ));
     }
     o.push_str("</table>");
     o

@@ -48,25 +48,47 @@ impl PyMission {
         source: Option<PathBuf>,
     ) -> PyResult<Self> {
         let text = toml::to_string(&table).map_err(|e| {
-            py_errors::input_problem(py, &source_name, "(mission)", "", &format!("cannot be written as TOML: {e}"))
+            py_errors::input_problem(
+                py,
+                &source_name,
+                "(mission)",
+                "",
+                &format!("cannot be written as TOML: {e}"),
+            )
         })?;
         let mut inner = py
             .detach(|| CoreMission::from_toml_str(&text, &source_name, &base_dir))
             .map_err(|e| py_errors::mission_error(py, &e))?;
         inner.source = source;
-        Ok(Self { inner: Arc::new(inner), table, source_name, base_dir })
+        Ok(Self {
+            inner: Arc::new(inner),
+            table,
+            source_name,
+            base_dir,
+        })
     }
 
     /// The same mission with the core struct changed by `edit` and the
     /// table changed to match (for sweeps that set one value directly).
     pub(crate) fn with_core(&self, inner: CoreMission, table: toml::Table) -> Self {
-        Self { inner: Arc::new(inner), table, source_name: self.source_name.clone(), base_dir: self.base_dir.clone() }
+        Self {
+            inner: Arc::new(inner),
+            table,
+            source_name: self.source_name.clone(),
+            base_dir: self.base_dir.clone(),
+        }
     }
 
     /// A mission from an edited copy of this one's table, parsed and
     /// validated by the core, with the same source and base directory.
     pub(crate) fn reparsed(&self, py: Python<'_>, table: toml::Table) -> PyResult<Self> {
-        Self::from_table(py, table, self.source_name.clone(), self.base_dir.clone(), self.inner.source.clone())
+        Self::from_table(
+            py,
+            table,
+            self.source_name.clone(),
+            self.base_dir.clone(),
+            self.inner.source.clone(),
+        )
     }
 
     /// The table as written.
@@ -101,7 +123,14 @@ impl PyMission {
     }
 }
 
-fn dict_of<'py>(py: Python<'py>, items: &[(&str, Bound<'py, PyAny>)]) -> PyResult<Bound<'py, PyDict>> {
+/// What `Mission.__reduce__` pickles: TOML text, name in messages, base
+/// directory, source file.
+type PickleState = (String, String, PathBuf, Option<PathBuf>);
+
+fn dict_of<'py>(
+    py: Python<'py>,
+    items: &[(&str, Bound<'py, PyAny>)],
+) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     for (k, v) in items {
         d.set_item(*k, v)?;
@@ -122,23 +151,39 @@ impl PyMission {
     /// line and column, or every invalid key/value).
     #[staticmethod]
     fn from_toml(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
-        let inner = py.detach(|| CoreMission::from_file(&path)).map_err(|e| py_errors::mission_error(py, &e))?;
+        let inner = py
+            .detach(|| CoreMission::from_file(&path))
+            .map_err(|e| py_errors::mission_error(py, &e))?;
         // The file parsed as TOML and validated just now, so reading and
         // parsing it again succeeds unless it changed in between.
         let text = std::fs::read_to_string(&path).map_err(|e| {
             py_errors::mission_error(
                 py,
-                &acaps_core::mission::MissionError::Io { path: path.display().to_string(), message: e.to_string() },
+                &acaps_core::mission::MissionError::Io {
+                    path: path.display().to_string(),
+                    message: e.to_string(),
+                },
             )
         })?;
         let table: toml::Table = toml::from_str(&text).map_err(|e| {
-            py_errors::input_problem(py, &path.display().to_string(), "(file)", "", &format!("changed while being read: {e}"))
+            py_errors::input_problem(
+                py,
+                &path.display().to_string(),
+                "(file)",
+                "",
+                &format!("changed while being read: {e}"),
+            )
         })?;
         let base_dir = match path.parent() {
             Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
             _ => PathBuf::from("."),
         };
-        Ok(Self { inner: Arc::new(inner), table, source_name: path.display().to_string(), base_dir })
+        Ok(Self {
+            inner: Arc::new(inner),
+            table,
+            source_name: path.display().to_string(),
+            base_dir,
+        })
     }
 
     /// Parses and validates mission TOML text.
@@ -147,14 +192,25 @@ impl PyMission {
     /// current directory); `source_name` names the text in messages.
     #[staticmethod]
     #[pyo3(signature = (text, *, base_dir=None, source_name="<string>"))]
-    fn from_toml_str(py: Python<'_>, text: &str, base_dir: Option<PathBuf>, source_name: &str) -> PyResult<Self> {
+    fn from_toml_str(
+        py: Python<'_>,
+        text: &str,
+        base_dir: Option<PathBuf>,
+        source_name: &str,
+    ) -> PyResult<Self> {
         let base_dir = base_dir.unwrap_or_else(|| PathBuf::from("."));
         let inner = py
             .detach(|| CoreMission::from_toml_str(text, source_name, &base_dir))
             .map_err(|e| py_errors::mission_error(py, &e))?;
-        let table: toml::Table = toml::from_str(text)
-            .map_err(|e| py_errors::input_problem(py, source_name, "(text)", "", &format!("{e}")))?;
-        Ok(Self { inner: Arc::new(inner), table, source_name: source_name.to_string(), base_dir })
+        let table: toml::Table = toml::from_str(text).map_err(|e| {
+            py_errors::input_problem(py, source_name, "(text)", "", &format!("{e}"))
+        })?;
+        Ok(Self {
+            inner: Arc::new(inner),
+            table,
+            source_name: source_name.to_string(),
+            base_dir,
+        })
     }
 
     /// A mission from a dict with the keys of the TOML file, e.g.
@@ -166,11 +222,22 @@ impl PyMission {
     /// paths resolve (default: the current directory).
     #[staticmethod]
     #[pyo3(signature = (data, *, base_dir=None))]
-    fn from_dict(py: Python<'_>, data: &Bound<'_, PyDict>, base_dir: Option<PathBuf>) -> PyResult<Self> {
+    fn from_dict(
+        py: Python<'_>,
+        data: &Bound<'_, PyDict>,
+        base_dir: Option<PathBuf>,
+    ) -> PyResult<Self> {
         let source_name = "<dict>".to_string();
-        let table = convert::dict_to_table(data, "")
-            .map_err(|u| py_errors::input_problem(py, &source_name, &u.field, &u.value, &u.message))?;
-        Self::from_table(py, table, source_name, base_dir.unwrap_or_else(|| PathBuf::from(".")), None)
+        let table = convert::dict_to_table(data, "").map_err(|u| {
+            py_errors::input_problem(py, &source_name, &u.field, &u.value, &u.message)
+        })?;
+        Self::from_table(
+            py,
+            table,
+            source_name,
+            base_dir.unwrap_or_else(|| PathBuf::from(".")),
+            None,
+        )
     }
 
     /// A new mission with some tables changed, e.g.
@@ -188,7 +255,13 @@ impl PyMission {
         if let Some(changes) = changes {
             convert::merge(&mut table, changes, "").map_err(|u| self.unwritable(py, u))?;
         }
-        Self::from_table(py, table, self.source_name.clone(), self.base_dir.clone(), self.inner.source.clone())
+        Self::from_table(
+            py,
+            table,
+            self.source_name.clone(),
+            self.base_dir.clone(),
+            self.inner.source.clone(),
+        )
     }
 
     /// The mission as a dict with the keys of the TOML file, as written
@@ -201,7 +274,13 @@ impl PyMission {
     /// The mission as TOML text (the keys as written).
     fn to_toml(&self, py: Python<'_>) -> PyResult<String> {
         toml::to_string(&self.table).map_err(|e| {
-            py_errors::input_problem(py, &self.source_name, "(mission)", "", &format!("cannot be written as TOML: {e}"))
+            py_errors::input_problem(
+                py,
+                &self.source_name,
+                "(mission)",
+                "",
+                &format!("cannot be written as TOML: {e}"),
+            )
         })
     }
 
@@ -272,7 +351,10 @@ impl PyMission {
                 ("mass_kg", f(py, v.mass_kg)),
                 ("area_m2", f(py, v.area_m2)),
                 ("lift_to_drag", f(py, v.lift_to_drag())),
-                ("ballistic_coefficient_kg_m2", f(py, v.ballistic_coefficient_kg_m2())),
+                (
+                    "ballistic_coefficient_kg_m2",
+                    f(py, v.ballistic_coefficient_kg_m2()),
+                ),
                 ("nose_radius_m", f(py, v.nose_radius_m)),
                 ("isp_s", f(py, v.isp_s)),
             ],
@@ -287,7 +369,10 @@ impl PyMission {
         dict_of(
             py,
             &[
-                ("models", pyo3::types::PyString::new(py, &s.models.describe()).into_any()),
+                (
+                    "models",
+                    pyo3::types::PyString::new(py, &s.models.describe()).into_any(),
+                ),
                 ("duration_s", f(py, s.duration_s)),
                 ("interface_altitude_m", f(py, s.interface_altitude_m)),
                 ("output_step_s", f(py, s.output_step_s)),
@@ -320,7 +405,10 @@ impl PyMission {
     fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
         match other.cast::<PyMission>() {
             Ok(o) => {
-                let (mut a, mut b) = (CoreMission::clone(&self.inner), CoreMission::clone(&o.get().inner));
+                let (mut a, mut b) = (
+                    CoreMission::clone(&self.inner),
+                    CoreMission::clone(&o.get().inner),
+                );
                 a.source = None;
                 b.source = None;
                 a == b
@@ -330,17 +418,27 @@ impl PyMission {
     }
 
     fn __hash__(&self) -> PyResult<isize> {
-        Err(pyo3::exceptions::PyTypeError::new_err("unhashable type: 'Mission'"))
+        Err(pyo3::exceptions::PyTypeError::new_err(
+            "unhashable type: 'Mission'",
+        ))
     }
 
     /// Pickling (e.g. for multiprocessing): the table as TOML text, the
     /// name used in messages and the base directory.
-    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String, String, PathBuf, Option<PathBuf>))> {
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, PickleState)> {
         let py = slf.py();
         let me = slf.get();
         let text = me.to_toml(py)?;
         let rebuild = py.import("acaps._acaps")?.getattr("_mission_from_state")?;
-        Ok((rebuild, (text, me.source_name.clone(), me.base_dir.clone(), me.inner.source.clone())))
+        Ok((
+            rebuild,
+            (
+                text,
+                me.source_name.clone(),
+                me.base_dir.clone(),
+                me.inner.source.clone(),
+            ),
+        ))
     }
 
     fn _repr_html_(&self) -> String {
@@ -350,14 +448,32 @@ impl PyMission {
             ("planet", m.planet.name.clone()),
             ("models", m.simulation.models.describe()),
             ("entry altitude", format!("{:.1} km", e.altitude_m / 1e3)),
-            ("entry point", format!("{:.3}° lat, {:.3}° E", e.latitude_deg, e.longitude_deg)),
+            (
+                "entry point",
+                format!("{:.3}° lat, {:.3}° E", e.latitude_deg, e.longitude_deg),
+            ),
             ("entry speed (relative)", format!("{:.1} m/s", e.speed_m_s)),
-            ("flight-path angle", format!("{:.3}°", e.flight_path_angle_deg)),
+            (
+                "flight-path angle",
+                format!("{:.3}°", e.flight_path_angle_deg),
+            ),
             ("heading (azimuth)", format!("{:.2}°", e.heading_deg)),
-            ("vehicle", format!("{} kg, {} m², L/D {:.3}, β {:.1} kg/m²", m.vehicle.mass_kg, m.vehicle.area_m2, m.vehicle.lift_to_drag(), m.vehicle.ballistic_coefficient_kg_m2())),
+            (
+                "vehicle",
+                format!(
+                    "{} kg, {} m², L/D {:.3}, β {:.1} kg/m²",
+                    m.vehicle.mass_kg,
+                    m.vehicle.area_m2,
+                    m.vehicle.lift_to_drag(),
+                    m.vehicle.ballistic_coefficient_kg_m2()
+                ),
+            ),
             ("guidance", self.guidance()),
             ("duration", format!("{} s", m.simulation.duration_s)),
-            ("local mean solar time", format!("{:.2} h", m.simulation.local_mean_solar_time_h)),
+            (
+                "local mean solar time",
+                format!("{:.2} h", m.simulation.local_mean_solar_time_h),
+            ),
         ];
         html::table(&format!("Mission {}", m.name), &rows)
     }
@@ -372,7 +488,7 @@ pub fn _mission_from_state(
     base_dir: PathBuf,
     source: Option<PathBuf>,
 ) -> PyResult<PyMission> {
-    let table: toml::Table =
-        toml::from_str(text).map_err(|e| py_errors::input_problem(py, &source_name, "(pickle)", "", &format!("{e}")))?;
+    let table: toml::Table = toml::from_str(text)
+        .map_err(|e| py_errors::input_problem(py, &source_name, "(pickle)", "", &format!("{e}")))?;
     PyMission::from_table(py, table, source_name, base_dir, source)
 }

@@ -93,7 +93,9 @@ pub fn simulation_error_prefixed(py: Python<'_>, e: &CoreSimulationError, prefix
 /// was invalid). The message is the core's.
 pub fn compare_error(py: Python<'_>, e: &CompareError) -> PyErr {
     match e {
-        CompareError::Fidelity { source, .. } => mission_error_prefixed(py, source, &format!("{e}").replace(&source.to_string(), "")),
+        CompareError::Fidelity { source, .. } => {
+            mission_error_prefixed(py, source, &format!("{e}").replace(&source.to_string(), ""))
+        }
         CompareError::Simulation { source, .. } => {
             simulation_error_prefixed(py, source, &format!("{e}").replace(&source.to_string(), ""))
         }
@@ -116,7 +118,13 @@ pub fn design_error(py: Python<'_>, e: &CoreDesignError) -> PyErr {
 /// A `MissionError` with one problem the Python layer found before the core
 /// could see the input (a value that cannot be written as TOML), in the
 /// core's format: `source: 1 problem(s):\n  - field = value: message`.
-pub fn input_problem(py: Python<'_>, source_name: &str, field: &str, value: &str, message: &str) -> PyErr {
+pub fn input_problem(
+    py: Python<'_>,
+    source_name: &str,
+    field: &str,
+    value: &str,
+    message: &str,
+) -> PyErr {
     let core = CoreMissionError::Invalid {
         source_name: source_name.to_string(),
         problems: vec![acaps_core::mission::Problem {

@@ -14,7 +14,11 @@ use crate::py_errors;
 use crate::trajectory::PyTrajectory;
 
 /// The options of every simulate function, checked.
-pub(crate) fn options(periapsis_altitude_m: Option<f64>, samples: bool, mission: &CoreMission) -> PyResult<SimulateOptions> {
+pub(crate) fn options(
+    periapsis_altitude_m: Option<f64>,
+    samples: bool,
+    mission: &CoreMission,
+) -> PyResult<SimulateOptions> {
     if let Some(h) = periapsis_altitude_m {
         if !h.is_finite() || h <= -mission.planet.radius_m {
             return Err(pyo3::exceptions::PyValueError::new_err(format!(
@@ -23,7 +27,10 @@ pub(crate) fn options(periapsis_altitude_m: Option<f64>, samples: bool, mission:
             )));
         }
     }
-    Ok(SimulateOptions { samples, periapsis_altitude_m })
+    Ok(SimulateOptions {
+        samples,
+        periapsis_altitude_m,
+    })
 }
 
 /// Flies `mission` and returns its `Trajectory`.
@@ -38,7 +45,12 @@ pub(crate) fn options(periapsis_altitude_m: Option<f64>, samples: bool, mission:
 /// singular state, leaving the atmosphere table, an integrator failure).
 #[pyfunction]
 #[pyo3(signature = (mission, *, periapsis_altitude_m=None, samples=true))]
-pub fn simulate(py: Python<'_>, mission: Py<PyMission>, periapsis_altitude_m: Option<f64>, samples: bool) -> PyResult<PyTrajectory> {
+pub fn simulate(
+    py: Python<'_>,
+    mission: Py<PyMission>,
+    periapsis_altitude_m: Option<f64>,
+    samples: bool,
+) -> PyResult<PyTrajectory> {
     let core = std::sync::Arc::clone(&mission.get().inner);
     let opts = options(periapsis_altitude_m, samples, &core)?;
     let trajectory = py
@@ -56,16 +68,26 @@ fn run_parallel(
     threads: Option<usize>,
 ) -> PyResult<Vec<Result<Trajectory, SimulationError>>> {
     let fly = || -> Vec<Result<Trajectory, SimulationError>> {
-        missions.par_iter().zip(opts.par_iter()).map(|(m, o)| simulate_with_options(m, o)).collect()
+        missions
+            .par_iter()
+            .zip(opts.par_iter())
+            .map(|(m, o)| simulate_with_options(m, o))
+            .collect()
     };
     match threads {
         None => Ok(py.detach(fly)),
-        Some(0) => Err(pyo3::exceptions::PyValueError::new_err("threads = 0: must be at least 1 (or None for all cores)")),
+        Some(0) => Err(pyo3::exceptions::PyValueError::new_err(
+            "threads = 0: must be at least 1 (or None for all cores)",
+        )),
         Some(n) => {
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(n)
                 .build()
-                .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(format!("cannot start {n} threads: {e}")))?;
+                .map_err(|e| {
+                    pyo3::exceptions::PyRuntimeError::new_err(format!(
+                        "cannot start {n} threads: {e}"
+                    ))
+                })?;
             Ok(py.detach(|| pool.install(fly)))
         }
     }
@@ -125,8 +147,14 @@ pub fn simulate_batch<'py>(
     on_error: &str,
 ) -> PyResult<Bound<'py, PyList>> {
     check_on_error(on_error)?;
-    let cores: Vec<_> = missions.iter().map(|m| std::sync::Arc::clone(&m.get().inner)).collect();
-    let opts = cores.iter().map(|m| options(periapsis_altitude_m, samples, m)).collect::<PyResult<Vec<_>>>()?;
+    let cores: Vec<_> = missions
+        .iter()
+        .map(|m| std::sync::Arc::clone(&m.get().inner))
+        .collect();
+    let opts = cores
+        .iter()
+        .map(|m| options(periapsis_altitude_m, samples, m))
+        .collect::<PyResult<Vec<_>>>()?;
     let results = run_parallel(py, &cores, &opts, threads)?;
     collect(py, results, missions, on_error)
 }
@@ -157,10 +185,17 @@ pub fn sweep_flight_path_angle<'py>(
     for (i, &gamma) in flight_path_angles_deg.iter().enumerate() {
         let mut core = CoreMission::clone(&base.inner);
         core.entry.flight_path_angle_deg = gamma;
-        core.validate()
-            .map_err(|e| py_errors::simulation_error_prefixed(py, &SimulationError::Mission(e), &format!("flight_path_angles_deg[{i}]: ")))?;
+        core.validate().map_err(|e| {
+            py_errors::simulation_error_prefixed(
+                py,
+                &SimulationError::Mission(e),
+                &format!("flight_path_angles_deg[{i}]: "),
+            )
+        })?;
         let mut table = base.table().clone();
-        let entry = table.entry("entry").or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        let entry = table
+            .entry("entry")
+            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
         if let toml::Value::Table(t) = entry {
             t.insert("flight_path_angle_deg".into(), toml::Value::Float(gamma));
         }
@@ -168,7 +203,10 @@ pub fn sweep_flight_path_angle<'py>(
         cores.push(std::sync::Arc::clone(&m.inner));
         missions.push(Py::new(py, m)?);
     }
-    let opts = cores.iter().map(|m| options(periapsis_altitude_m, samples, m)).collect::<PyResult<Vec<_>>>()?;
+    let opts = cores
+        .iter()
+        .map(|m| options(periapsis_altitude_m, samples, m))
+        .collect::<PyResult<Vec<_>>>()?;
     let results = run_parallel(py, &cores, &opts, threads)?;
     collect(py, results, missions, on_error)
 }

@@ -65,7 +65,11 @@ const MACH: usize = COLUMNS.len();
 impl PyTrajectory {
     pub(crate) fn new(inner: CoreTrajectory, mission: Py<PyMission>) -> Self {
         let cache = (0..=COLUMNS.len()).map(|_| PyOnceLock::new()).collect();
-        Self { inner: Arc::new(inner), mission, cache }
+        Self {
+            inner: Arc::new(inner),
+            mission,
+            cache,
+        }
     }
 
     fn has_mach(&self) -> bool {
@@ -76,7 +80,11 @@ impl PyTrajectory {
     fn column<'py>(&self, py: Python<'py>, i: usize) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let array = self.cache[i].get_or_try_init(py, || -> PyResult<_> {
             let values: Vec<f64> = if i == MACH {
-                self.inner.samples.iter().map(|s| s.mach.unwrap_or(f64::NAN)).collect()
+                self.inner
+                    .samples
+                    .iter()
+                    .map(|s| s.mach.unwrap_or(f64::NAN))
+                    .collect()
             } else {
                 let get = COLUMNS[i].get;
                 self.inner.samples.iter().map(get).collect()
@@ -90,22 +98,28 @@ impl PyTrajectory {
         Ok(array.bind(py).clone())
     }
 
-    fn column_named<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    fn column_named<'py>(
+        &self,
+        py: Python<'py>,
+        name: &str,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         match COLUMNS.iter().position(|c| c.name == name) {
             Some(i) => self.column(py, i),
-            None => Err(pyo3::exceptions::PyRuntimeError::new_err(format!("internal error, please report: no column {name}"))),
+            None => Err(pyo3::exceptions::PyRuntimeError::new_err(format!(
+                "internal error, please report: no column {name}"
+            ))),
         }
     }
 
     fn summary_json(&self) -> PyResult<serde_json::Value> {
-        serde_json::to_value(&self.inner.summary)
-            .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(format!("internal error, please report: {e}")))
+        serde_json::to_value(&self.inner.summary).map_err(|e| {
+            pyo3::exceptions::PyRuntimeError::new_err(format!("internal error, please report: {e}"))
+        })
     }
 
-    fn short(&self, py: Python<'_>) -> String {
+    fn short(&self) -> String {
         let s = &self.inner.summary;
         let name = self.mission.get().inner.name.clone();
-        let _ = py;
         let mut o = format!(
             "{:?}: {} at {:.2} s; min altitude {:.2} km at {:.2} s; peak {:.3} g at {:.2} s; peak heat rate {:.2} W/cm² at {:.2} s; {} samples",
             name,
@@ -130,7 +144,9 @@ impl PyTrajectory {
 }
 
 fn opt(v: Option<f64>, unit: &str, scale: f64, digits: usize) -> String {
-    v.map_or("—".to_string(), |x| format!("{:.*} {unit}", digits, x / scale))
+    v.map_or("—".to_string(), |x| {
+        format!("{:.*} {unit}", digits, x / scale)
+    })
 }
 
 trajectory_methods! {
@@ -320,8 +336,8 @@ trajectory_methods! {
             }
         }
 
-        fn __repr__(&self, py: Python<'_>) -> String {
-            format!("<Trajectory {}>", self.short(py))
+        fn __repr__(&self) -> String {
+            format!("<Trajectory {}>", self.short())
         }
 
         fn _repr_html_(&self) -> String {
@@ -372,11 +388,18 @@ trajectory_methods! {
 /// failure never leaves a half-written file.
 fn write_atomically(path: &std::path::Path, bytes: &[u8]) -> std::io::Result<()> {
     use std::io::Write;
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(std::path::Path::new("."));
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(std::path::Path::new("."));
     let name = path
         .file_name()
         .ok_or_else(|| std::io::Error::new(std::io::ErrorKind::InvalidInput, "not a file name"))?;
-    let tmp = dir.join(format!(".{}.tmp{}", name.to_string_lossy(), std::process::id()));
+    let tmp = dir.join(format!(
+        ".{}.tmp{}",
+        name.to_string_lossy(),
+        std::process::id()
+    ));
     let result = (|| {
         let mut file = std::fs::File::create(&tmp)?;
         file.write_all(bytes)?;
