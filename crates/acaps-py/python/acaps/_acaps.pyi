@@ -4,7 +4,7 @@ Units: SI, angles in degrees, heading = azimuth clockwise from north.
 """
 
 from os import PathLike
-from typing import Any, Dict, List, Literal, Mapping, Optional, Sequence, Union, overload
+from typing import Any, Dict, List, Literal, Mapping, Optional, Sequence, Tuple, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -31,6 +31,10 @@ class SimulationError(AcapsError):
     leaving the atmosphere table, integrator failure)."""
 
     index: int  # set by batch functions: the failing item
+
+class DesignError(AcapsError):
+    """A corridor/gamma search that cannot be made (invalid limit, bound
+    outside the search interval)."""
 
 class Mission:
     """A validated mission (immutable). See docs/mission-format.md for keys."""
@@ -207,6 +211,57 @@ class Comparison:
     def to_csv(self) -> str: ...
     def _repr_html_(self) -> str: ...
 
+class Corridor:
+    """The result of corridor(): the keys of `acaps corridor --json` and the bound trajectories."""
+
+    @property
+    def limits(self) -> Dict[str, Any]: ...
+    @property
+    def lift_up(self) -> Dict[str, Any]:
+        """upper_dynamic_deg, lower_dynamic_deg, binding {upper_dynamic, lower_dynamic},
+        upper_dynamic {...}, lower_dynamic {...}, no_corridor_reason, trajectories_flown."""
+    @property
+    def lift_down(self) -> Dict[str, Any]: ...
+    @property
+    def corridor(self) -> Optional[Dict[str, float]]:
+        """lower_deg, upper_deg, width_deg."""
+    @property
+    def no_corridor_reason(self) -> Optional[str]: ...
+    @property
+    def target_apoapsis(self) -> Optional[Dict[str, Any]]: ...
+    @property
+    def trajectories_flown(self) -> int: ...
+    @property
+    def wall_time_s(self) -> float: ...
+    @property
+    def trajectories(self) -> Dict[str, Trajectory]:
+        """lift_up_upper_dynamic, lift_up_lower_dynamic, lift_down_upper_dynamic,
+        lift_down_lower_dynamic, lift_up_target, lift_down_target (those found)."""
+    def to_dict(self) -> Dict[str, Any]: ...
+    def _repr_html_(self) -> str: ...
+
+class Gamma:
+    """The result of gamma(): the keys of `acaps gamma --json` and the trajectories."""
+
+    @property
+    def apoapsis_window_m(self) -> List[float]: ...
+    @property
+    def limits(self) -> Dict[str, Any]: ...
+    @property
+    def lift_up(self) -> Dict[str, Any]:
+        """converged, flight_path_angle_deg [steep, shallow], apoapsis_altitude_m [..],
+        binding {steep, shallow} or None, miss_reason, trajectories_flown."""
+    @property
+    def lift_down(self) -> Dict[str, Any]: ...
+    @property
+    def trajectories_flown(self) -> int: ...
+    @property
+    def wall_time_s(self) -> float: ...
+    @property
+    def trajectories(self) -> Dict[str, Trajectory]: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+    def _repr_html_(self) -> str: ...
+
 _OnError = Literal["raise", "return"]
 
 def simulate(mission: Mission, *, periapsis_altitude_m: Optional[float] = None, samples: bool = True) -> Trajectory: ...
@@ -235,4 +290,23 @@ def compare(
     timing_runs: int = 5,
     periapsis_altitude_m: Optional[float] = None,
 ) -> Comparison: ...
+def corridor(
+    mission: Mission,
+    *,
+    max_heat_rate_w_cm2: float = 100.0,
+    max_g_load: float = 10.0,
+    min_apoapsis_altitude_m: float = 125e3,
+    target_apoapsis_altitude_m: Optional[float] = None,
+    tolerance_deg: float = 1e-3,
+    search_interval_deg: Tuple[float, float] = (-30.0, -2.0),
+) -> Corridor: ...
+def gamma(
+    mission: Mission,
+    apoapsis_window_m: Tuple[float, float],
+    *,
+    max_heat_rate_w_cm2: float = 100.0,
+    max_g_load: float = 10.0,
+    tolerance_deg: float = 1e-3,
+    search_interval_deg: Tuple[float, float] = (-30.0, -2.0),
+) -> Gamma: ...
 def _mission_from_state(text: str, source_name: str, base_dir: _Path, source: Optional[_Path]) -> Mission: ...
