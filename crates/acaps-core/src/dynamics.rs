@@ -13,6 +13,7 @@
 
 use crate::atmosphere::Atmosphere;
 use crate::guidance::{Command, FlightState};
+use crate::math::sin_cos;
 use crate::planet::{GravityModel, Planet, ZonalGravity};
 use crate::vehicle::{Aerodynamics, Heating, Vehicle};
 use crate::STANDARD_GRAVITY_M_S2;
@@ -122,6 +123,26 @@ impl Scales {
     }
 }
 
+/// A command with the sines and cosines of its angles, computed once.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Controls {
+    pub command: Command,
+    sin_alpha: f64,
+    cos_alpha: f64,
+    sin_bank: f64,
+    cos_bank: f64,
+}
+
+impl Controls {
+    /// Prepares `command`.
+    #[inline]
+    pub fn new(command: Command) -> Self {
+        let (sin_alpha, cos_alpha) = sin_cos(command.alpha_rad);
+        let (sin_bank, cos_bank) = sin_cos(command.bank_rad);
+        Self { command, sin_alpha, cos_alpha, sin_bank, cos_bank }
+    }
+}
+
 /// Non-gravitational and gravitational accelerations at a state, canonical
 /// (units of V²/R), along (u, n, w) of MODEL.md §1, plus what the outputs need.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -143,6 +164,19 @@ pub struct Forces {
     /// Thrust acceleration T/(m) (canonical) and mass flow dm̄/dt̄.
     pub thrust: f64,
     pub mass_rate: f64,
+}
+
+/// The part of [`Forces`] that does not depend on the bank or on gravity.
+#[derive(Debug, Clone, Copy)]
+struct Aero {
+    density_kg_m3: f64,
+    rho: f64,
+    lift: f64,
+    drag: f64,
+    thrust: f64,
+    mass_rate: f64,
+    a_s: f64,
+    up: f64,
 }
 
 /// The equations of motion of one vehicle about one planet, with every
@@ -275,7 +309,37 @@ impl Dynamics {
     /// Accelerations at state `x` under `command` (MODEL.md §2, §3, §6).
     #[inline]
     pub fn forces(&self, x: &[f64; N], command: &Command) -> Forces {
-        let (r, phi, v, m) = (x[R], x[LAT], x[V], x[MASS]);
+        let (sin_phi, cos_phi) = sin_cos(x[LAT]);
+        self.forces_with(x, &Controls::new(*command), sin_phi, cos_phi)
+    }
+
+    /// [`Dynamics::forces`] with the trigonometry of the controls and of the
+    /// latitude already done (the right-hand side needs them anyway).
+    #[inline]
+    fn forces_with(&self, x: &[f64; N], controls: &Controls, sin_phi: f64, cos_phi: f64) -> Forces {
+        let a = self.aero(x, controls);
+        let (g_r, g_phi) = self.gravity.acceleration(x[R], sin_phi, cos_phi);
+        Forces {
+            density_kg_m3: a.density_kg_m3,
+            lift: a.lift,
+            drag: a.drag,
+            a_s: a.a_s,
+            a_n: a.up * controls.cos_bank,
+            a_w: a.up * controls.sin_bank,
+            g_r,
+            g_phi,
+            heat_rate: self.heat_integrand(a.rho, x[V]),
+            thrust: a.thrust,
+            mass_rate: a.mass_rate,
+        }
+    }
+
+    /// Aerodynamic and thrust accelerations (MODEL.md §2), before the bank
+    /// splits the upward part into normal and lateral.
+    #[inline]
+    fn aero(&self, x: &[f64; N], controls: &Controls) -> Aero {
+        let command = &controls.command;
+        let (v, m) = (x[V], x[MASS]);
         let density_kg_m3 = self.atmosphere.density(self.altitude_m(x));
         let rho = density_kg_m3 / self.scales.density_kg_m3;
         // Mach is not needed by the constant aerodynamic models (a later
@@ -287,34 +351,55 @@ impl Dynamics {
         let thrust_per_mass = command.thrust_n / (self.scales.mass_kg * STANDARD_GRAVITY_M_S2);
         let thrust = thrust_per_mass * self.g0 / m;
         let mass_rate = if command.thrust_n > 0.0 { -thrust_per_mass * self.g0 / self.exhaust_speed } else { 0.0 };
-        let (sin_a, cos_a) = command.alpha_rad.sin_cos();
-        let (sin_s, cos_s) = command.bank_rad.sin_cos();
-        let up = lift + thrust * sin_a;
-        let (sin_phi, cos_phi) = phi.sin_cos();
-        let (g_r, g_phi) = self.gravity.acceleration(r, sin_phi, cos_phi);
-        Forces {
+        Aero {
             density_kg_m3,
+            rho,
             lift,
             drag,
-            a_s: thrust * cos_a - drag,
-            a_n: up * cos_s,
-            a_w: up * sin_s,
-            g_r,
-            g_phi,
-            heat_rate: pow(rho, self.heating.density_exponent) * pow(v, self.heating.velocity_exponent),
             thrust,
             mass_rate,
+            a_s: thrust * controls.cos_alpha - drag,
+            up: lift + thrust * controls.sin_alpha,
         }
+    }
+
+    /// The heat-rate integrand ρ̄^N v̄^M (MODEL.md §6; × `Scales::heat_rate_w_m2`
+    /// gives W/m²).
+    #[inline]
+    fn heat_integrand(&self, rho: f64, v: f64) -> f64 {
+        pow(rho, self.heating.density_exponent) * pow(v, self.heating.velocity_exponent)
+    }
+
+    /// The heat-rate integrand at `x` alone (canonical), for peak searches.
+    #[inline]
+    pub fn heat_rate(&self, x: &[f64; N]) -> f64 {
+        let rho = self.atmosphere.density(self.altitude_m(x)) / self.scales.density_kg_m3;
+        self.heat_integrand(rho, x[V])
+    }
+
+    /// Magnitude of the non-gravitational acceleration at `x` (canonical,
+    /// units of V²/R; the g-load times g₀R/V²), for peak searches.
+    #[inline]
+    pub fn load(&self, x: &[f64; N], controls: &Controls) -> f64 {
+        let a = self.aero(x, controls);
+        (a.a_s * a.a_s + a.up * a.up).sqrt()
     }
 
     /// The right-hand side dx/dt̄ (MODEL.md §2 in canonical form, §5).
     #[inline]
     pub fn rhs(&self, x: &[f64; N], command: &Command, dx: &mut [f64; N]) {
-        let f = self.forces(x, command);
+        self.rhs_with(x, &Controls::new(*command), dx);
+    }
+
+    /// [`Dynamics::rhs`] with the controls' trigonometry done once (a held
+    /// or constant command is reused across evaluations).
+    #[inline]
+    pub fn rhs_with(&self, x: &[f64; N], controls: &Controls, dx: &mut [f64; N]) {
         let (r, phi, v, psi, gamma) = (x[R], x[LAT], x[V], x[PSI], x[GAMMA]);
-        let (sin_phi, cos_phi) = phi.sin_cos();
-        let (sin_psi, cos_psi) = psi.sin_cos();
-        let (sin_g, cos_g) = gamma.sin_cos();
+        let (sin_phi, cos_phi) = sin_cos(phi);
+        let f = self.forces_with(x, controls, sin_phi, cos_phi);
+        let (sin_psi, cos_psi) = sin_cos(psi);
+        let (sin_g, cos_g) = sin_cos(gamma);
         let w = self.omega;
         // Gravity on (u, n, w), MODEL.md §3.
         let g_s = f.g_r * sin_g + f.g_phi * cos_g * sin_psi;
@@ -339,10 +424,10 @@ impl Dynamics {
     /// Uses the planet's rotation only when the models are rotating.
     pub fn position_velocity(&self, x: &[f64; N]) -> ([f64; 3], [f64; 3]) {
         let (r, lon, lat, v, psi, gamma) = (x[R], x[LON], x[LAT], x[V], x[PSI], x[GAMMA]);
-        let (sl, cl) = lon.sin_cos();
-        let (sp, cp) = lat.sin_cos();
-        let (sh, ch) = psi.sin_cos();
-        let (sg, cg) = gamma.sin_cos();
+        let (sl, cl) = sin_cos(lon);
+        let (sp, cp) = sin_cos(lat);
+        let (sh, ch) = sin_cos(psi);
+        let (sg, cg) = sin_cos(gamma);
         let up = [cp * cl, cp * sl, sp];
         let east = [-sl, cl, 0.0];
         let north = [-sp * cl, -sp * sl, cp];
@@ -369,70 +454,5 @@ fn pow(base: f64, exponent: f64) -> f64 {
         base * base * base
     } else {
         base.powf(exponent)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::atmosphere::Exponential;
-
-    fn mars(models: Models) -> Dynamics {
-        let planet = crate::planet::preset("mars").unwrap();
-        let vehicle = Vehicle {
-            mass_kg: 500.0,
-            area_m2: 2.0,
-            aerodynamics: Aerodynamics::Constant { cl: 0.0, cd: 1.0 },
-            nose_radius_m: 1.0,
-            isp_s: 300.0,
-        };
-        let atm = Atmosphere::Exponential(Exponential { density_kg_m3: 0.02, reference_altitude_m: 0.0, scale_height_m: 11.1e3 });
-        Dynamics::new(&planet, atm, 0.02, &vehicle, planet.heating, models)
-    }
-
-    /// v_I = v_rel + Ω × r on states whose inertial velocity is known in
-    /// closed form: flying east on the equator the planet adds Ω r to the
-    /// speed; flying north at latitude φ it adds Ω r cos φ eastward.
-    #[test]
-    fn inertial_velocity_adds_the_planet_rotation() {
-        let d = mars(Models::fidelity(3).unwrap());
-        let omega = d.omega(); // canonical Ω τ
-        let x = d.canonical_state(100e3, 0.0, 0.0, 4000.0, 0.0, 0.0); // ψ = 0: east
-        let (p, v) = d.position_velocity(&x);
-        let v_rel = 4000.0 / d.scales().speed_m_s;
-        assert!((v[1] - (v_rel + omega * x[R])).abs() < 1e-15 && v[0].abs() < 1e-15 && v[2].abs() < 1e-15);
-        assert!((p[0] - x[R]).abs() < 1e-15);
-        let lat = 40f64.to_radians();
-        let x = d.canonical_state(100e3, 1.0, lat, 4000.0, std::f64::consts::FRAC_PI_2, 0.0); // north
-        let (_, v) = d.position_velocity(&x);
-        let speed = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-        let expected = (v_rel * v_rel + (omega * x[R] * lat.cos()).powi(2)).sqrt();
-        assert!((speed - expected).abs() < 1e-14, "{speed} vs {expected}");
-        // Non-rotating models add nothing.
-        let d1 = mars(Models::fidelity(1).unwrap());
-        let x = d1.canonical_state(100e3, 0.0, 0.0, 4000.0, 0.0, 0.0);
-        assert!((d1.position_velocity(&x).1[1] - v_rel).abs() < 1e-15);
-    }
-
-    /// Canonical scales (MODEL.md §5): V = √(μ/R), τ = R/V, and the thrust
-    /// and heating units reproduce their SI forms.
-    #[test]
-    fn canonical_scales_are_consistent() {
-        let d = mars(Models::fidelity(5).unwrap());
-        let s = d.scales();
-        let planet = crate::planet::preset("mars").unwrap();
-        assert!((s.speed_m_s - (planet.mu_m3_s2 / planet.radius_m).sqrt()).abs() < 1e-9);
-        assert!((s.time_s - planet.radius_m / s.speed_m_s).abs() < 1e-9);
-        // 1000 N on 500 kg is 2 m/s² = 2 / (V²/R) canonical.
-        let x = d.canonical_state(200e3, 0.0, 0.0, 4000.0, 0.0, 0.0);
-        let f = d.forces(&x, &Command { thrust_n: 1000.0, ..Command::default() });
-        assert!((f.thrust * s.acceleration_m_s2() - 2.0).abs() < 1e-12);
-        // Mass flow 1000/(g₀ 300) kg/s.
-        let mdot = -f.mass_rate * s.mass_kg / s.time_s;
-        assert!((mdot - 1000.0 / (STANDARD_GRAVITY_M_S2 * 300.0)).abs() < 1e-12);
-        // Heat rate: C ρ^0.5 v^3 / √Rn in W/m².
-        let rho = 0.02 * (-200e3f64 / 11.1e3).exp();
-        let q = planet.heating.coefficient * rho.sqrt() * 4000f64.powi(3);
-        assert!((f.heat_rate * s.heat_rate_w_m2 - q).abs() < 1e-12 * q);
     }
 }

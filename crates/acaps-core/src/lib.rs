@@ -25,6 +25,7 @@ pub mod design;
 pub mod dynamics;
 pub mod guidance;
 pub mod integrator;
+pub mod math;
 pub mod mission;
 pub mod planet;
 pub mod simulate;

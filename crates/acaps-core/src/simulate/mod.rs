@@ -22,7 +22,7 @@ use std::time::Instant;
 use thiserror::Error;
 
 use crate::design::orbit::{self, OrbitAfterExit, OrbitSample};
-use crate::dynamics::{Dynamics, GAMMA, LAT, N, R, V};
+use crate::dynamics::{Controls, Dynamics, GAMMA, LAT, N, R, V};
 use crate::guidance::{
     Command, ConstantGuidance, Guidance, GuidanceDerived, GuidanceInput, GuidanceRate, ScheduledGuidance,
 };
@@ -159,6 +159,9 @@ struct System<'a> {
     held: Option<Command>,
     /// Canonical time unit, s.
     time_s: f64,
+    /// The last command with its trigonometry, reused while it is unchanged
+    /// (always, for constant and held commands).
+    controls: Controls,
 }
 
 impl System<'_> {
@@ -179,7 +182,10 @@ impl OdeSystem<N> for System<'_> {
     #[inline]
     fn rhs(&mut self, t: f64, x: &[f64; N], dx: &mut [f64; N]) {
         let command = self.command(t, x);
-        self.dynamics.rhs(x, &command, dx);
+        if command != self.controls.command {
+            self.controls = Controls::new(command);
+        }
+        self.dynamics.rhs_with(x, &self.controls, dx);
     }
 }
 
@@ -189,6 +195,9 @@ const EVENT_T_TOL: f64 = 1e-12;
 /// time error δt changes the peak value by O(δt²); 1e-9 (~1 µs) is far more
 /// than enough.
 const PEAK_T_TOL: f64 = 1e-9;
+/// Factor past the predicted crossing of a table shell at which a step is
+/// ended (see `Flight::next_kink`).
+const KINK_OVERSHOOT: f64 = 1.001;
 /// |cos φ|, |cos γ| and v̄ below which the state is singular (MODEL.md §8):
 /// within ~0.00006° of the pole or of vertical flight, or below ~4 mm/s.
 const SINGULAR: f64 = 1e-6;
@@ -218,6 +227,8 @@ struct Flight<'a> {
     /// The time limit, s (reported exactly, not through t̄·τ).
     duration_s: f64,
     periapsis_altitude_m: Option<f64>,
+    /// Radii (canonical) of the kinks of the density model, ascending.
+    kinks: Vec<f64>,
     x0: [f64; N],
 }
 
@@ -254,7 +265,7 @@ impl<'a> Flight<'a> {
             GuidanceRate::Periodic { period_s } => Some(period_s),
             GuidanceRate::Continuous => None,
         };
-        let mut system = System { dynamics, guidance, held: None, time_s: tau };
+        let mut system = System { dynamics, guidance, held: None, time_s: tau, controls: Controls::new(Command::default()) };
         if periodic.is_some() {
             system.held = Some(periodic_command(&mut system, 0.0, &x0, &Command::default()));
         }
@@ -291,6 +302,10 @@ impl<'a> Flight<'a> {
             final_tx: None,
             duration_s: sim.duration_s,
             periapsis_altitude_m: options.periapsis_altitude_m,
+            kinks: match dynamics.atmosphere() {
+                crate::atmosphere::Atmosphere::Table(t) => t.altitudes_m().iter().map(|h| (radius + h) / length).collect(),
+                _ => Vec::new(),
+            },
             x0,
             system,
         };
@@ -304,7 +319,10 @@ impl<'a> Flight<'a> {
 
     fn run(&mut self) -> Result<(), SimulationError> {
         while self.termination.is_none() {
-            let t_stop = self.stops.get(self.next_stop).copied().unwrap_or(self.t_end).min(self.t_end);
+            let mut t_stop = self.stops.get(self.next_stop).copied().unwrap_or(self.t_end).min(self.t_end);
+            if let Some(t_kink) = self.next_kink() {
+                t_stop = t_stop.min(t_kink);
+            }
             let x_before = *self.integ.x();
             if let Err(source) = self.integ.step(&mut self.system, t_stop) {
                 let t = self.integ.t();
@@ -331,6 +349,30 @@ impl<'a> Flight<'a> {
             }
         }
         Ok(())
+    }
+
+    /// Where the next step should end so that it stops just past the next
+    /// shell boundary of the atmosphere table, if the proposed step would
+    /// cross one. The log-linear density has a kink at every shell
+    /// boundary (MODEL.md §4); a step that straddles a kink has a large
+    /// error estimate and is usually rejected. Ending the step a hair past
+    /// the predicted crossing (linear prediction from ṙ, 0.1 % beyond it)
+    /// leaves the kink within δ ≈ 1e-3 h of a step end, where its effect on
+    /// the local error (∝ δ²) is negligible, and costs one shortened step
+    /// instead of a rejected one. A mispredicted crossing is harmless: the
+    /// step simply straddles the kink as it would have anyway.
+    fn next_kink(&self) -> Option<f64> {
+        if self.kinks.is_empty() {
+            return None;
+        }
+        let (t, x, dx) = (self.integ.t(), self.integ.x(), self.integ.dx());
+        let (r, rdot) = (x[R], dx[R]);
+        let h = self.integ.step_size().abs();
+        // Next boundary in the direction of motion.
+        let i = self.kinks.partition_point(|&k| k <= r);
+        let boundary = if rdot > 0.0 { self.kinks.get(i)? } else { self.kinks.get(i.checked_sub(1)?)? };
+        let dt = (boundary - r) / rdot;
+        (dt > 0.0 && dt < h).then(|| t + dt * KINK_OVERSHOOT)
     }
 
     /// Events, outputs and extremes of the step just accepted.
@@ -407,15 +449,15 @@ impl<'a> Flight<'a> {
 
         // Peaks of heat rate and g-load.
         let system = &mut self.system;
-        let heat = |_t: f64, x: &[f64; N]| -> f64 {
-            dynamics.forces(x, &Command::default()).heat_rate
-        };
+        let heat = |_t: f64, x: &[f64; N]| -> f64 { dynamics.heat_rate(x) };
         let f_end = heat(t_cut, &x_cut);
         self.heat.push(seg, t_cut, f_end, PEAK_T_TOL, heat);
         let mut g = |t: f64, x: &[f64; N]| -> f64 {
             let c = system.command(t, x);
-            let f = dynamics.forces(x, &c);
-            (f.a_s * f.a_s + f.a_n * f.a_n + f.a_w * f.a_w).sqrt()
+            if c != system.controls.command {
+                system.controls = Controls::new(c);
+            }
+            dynamics.load(x, &system.controls)
         };
         let g_end = g(t_cut, &x_cut);
         self.g_load.push(seg, t_cut, g_end, PEAK_T_TOL, g);
