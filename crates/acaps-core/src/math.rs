@@ -70,7 +70,7 @@ fn kernel_cos(x: f64, y: f64) -> f64 {
 /// ```
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    if !(x.abs() < REDUCTION_LIMIT) {
+    if x.is_nan() || x.abs() >= REDUCTION_LIMIT {
         return x.sin_cos(); // huge or non-finite
     }
     if x.abs() <= std::f64::consts::FRAC_PI_4 {
