@@ -372,7 +372,7 @@ impl<'a> Flight<'a> {
         let i = self.kinks.partition_point(|&k| k <= r);
         let boundary = if rdot > 0.0 { self.kinks.get(i)? } else { self.kinks.get(i.checked_sub(1)?)? };
         let dt = (boundary - r) / rdot;
-        (dt > 0.0 && dt < h).then(|| t + dt * KINK_OVERSHOOT)
+        (dt > 0.0 && dt < h).then_some(t + dt * KINK_OVERSHOOT)
     }
 
     /// Events, outputs and extremes of the step just accepted.
