@@ -441,7 +441,13 @@ fn missing_required_tables_and_keys() {
     );
     let ps = problems(&BASE.replace("[planet]\npreset = \"mars\"\n", ""));
     assert_eq!((ps.len(), ps[0].field.as_str()), (1, "planet"), "{ps:?}");
-    assert!(ps[0].message.contains("`preset` (one of: `mars`)"));
+    assert!(
+        ps[0]
+            .message
+            .contains("`preset` (one of: `venus`, `earth`, `mars`, `titan`"),
+        "{}",
+        ps[0]
+    );
 }
 
 #[test]
@@ -451,7 +457,7 @@ fn unknown_preset_lists_the_presets() {
     assert_eq!(ps[0].field, "planet.preset");
     assert!(
         ps[0].message.contains("did you mean `mars`?")
-            && ps[0].message.contains("known presets: `mars`"),
+            && ps[0].message.contains("known presets: `venus`, `earth`, `mars`, `titan`, `jupiter`, `saturn`, `uranus`, `neptune`"),
         "{}",
         ps[0]
     );
@@ -506,7 +512,7 @@ fn table_names_and_files() {
     let p = rejects(
         &with(&[("atmosphere", "table", "\"mars-gram-meen\"")]),
         "atmosphere.table",
-        "not a built-in table (did you mean `mars-gram-mean`? known: `mars-gram-mean`)",
+        "not a built-in table (did you mean `mars-gram-mean`? known: `venus-gram-mean`, `us76`, `mars-gram-mean`, `titan-gram-mean`",
     );
     let resolved = missions_dir().join("mars-gram-meen");
     assert!(

@@ -1,12 +1,20 @@
-//! Atmosphere models (MODEL.md §4): exponential and tabulated.
+//! Atmosphere models (MODEL.md §4): exponential, tabulated (with the
+//! importers for CSV, whitespace-column and GRAM Monte Carlo files) and the
+//! U.S. Standard Atmosphere 1976.
 //!
 //! Altitude is `h = r − R` over the planet's reference sphere, m.
 
 mod exponential;
+mod family;
+mod import;
 mod table;
+mod us76;
 
 pub use exponential::Exponential;
-pub use table::{builtin_table, Table, BUILTIN_TABLES};
+pub use family::{GramDensity, ProfileFamily};
+pub use import::{AltitudeUnit, ColumnSpec};
+pub use table::{builtin_table, Table, BUILTIN_TABLES, DENSITY_FLOOR_KG_M3};
+pub use us76::Us76;
 
 use thiserror::Error;
 
@@ -15,13 +23,34 @@ use thiserror::Error;
 #[non_exhaustive]
 pub enum AtmosphereError {
     #[error("{source_name}: {message}")]
-    Format { source_name: String, message: String },
+    Format {
+        source_name: String,
+        message: String,
+    },
     #[error("{source_name}: altitudes must increase strictly: row {row} has {altitude_m} m after {previous_m} m")]
-    NonIncreasingAltitude { source_name: String, row: usize, altitude_m: f64, previous_m: f64 },
+    NonIncreasingAltitude {
+        source_name: String,
+        row: usize,
+        altitude_m: f64,
+        previous_m: f64,
+    },
     #[error("{source_name}: density must be positive and finite: row {row} (altitude {altitude_m} m) has {density_kg_m3} kg/m³")]
-    NonPositiveDensity { source_name: String, row: usize, altitude_m: f64, density_kg_m3: f64 },
+    NonPositiveDensity {
+        source_name: String,
+        row: usize,
+        altitude_m: f64,
+        density_kg_m3: f64,
+    },
     #[error("cannot read atmosphere file {path}: {message}")]
     Io { path: String, message: String },
+    /// A column choice that the file does not have, or an unknown unit.
+    #[error("{source_name}: {field} = {value}: {message}")]
+    Column {
+        source_name: String,
+        field: String,
+        value: String,
+        message: String,
+    },
 }
 
 /// Atmospheric properties at one altitude.
@@ -38,6 +67,8 @@ pub struct AtmosphereSample {
 pub enum Atmosphere {
     Exponential(Exponential),
     Table(Table),
+    /// The U.S. Standard Atmosphere 1976 from its equations (Earth).
+    Us76(Us76),
 }
 
 impl Atmosphere {
@@ -47,6 +78,7 @@ impl Atmosphere {
         match self {
             Atmosphere::Exponential(e) => e.density(altitude_m),
             Atmosphere::Table(t) => t.density(altitude_m),
+            Atmosphere::Us76(u) => u.density(altitude_m),
         }
     }
     /// All properties the model has at `altitude_m`.
@@ -59,6 +91,7 @@ impl Atmosphere {
                 speed_of_sound_m_s: None,
             },
             Atmosphere::Table(t) => t.sample(altitude_m),
+            Atmosphere::Us76(u) => u.sample(altitude_m),
         }
     }
     /// Lowest altitude at which the model is defined, if it has one
@@ -66,7 +99,7 @@ impl Atmosphere {
     /// with an error.
     pub fn lower_limit_m(&self) -> Option<f64> {
         match self {
-            Atmosphere::Exponential(_) => None,
+            Atmosphere::Exponential(_) | Atmosphere::Us76(_) => None,
             Atmosphere::Table(t) => t.lower_limit_m(),
         }
     }
@@ -77,7 +110,17 @@ impl Atmosphere {
                 "exponential: rho0 {} kg/m3 at {} m, scale height {} m",
                 e.density_kg_m3, e.reference_altitude_m, e.scale_height_m
             ),
-            Atmosphere::Table(t) => format!("table `{}` ({} shells, {} to {} m)", t.name, t.len(), t.altitudes_m()[0], t.altitudes_m()[t.len() - 1]),
+            Atmosphere::Table(t) => format!(
+                "table `{}` ({} shells, {} to {} m)",
+                t.name,
+                t.len(),
+                t.altitudes_m()[0],
+                t.altitudes_m()[t.len() - 1]
+            ),
+            Atmosphere::Us76(_) => {
+                "U.S. Standard Atmosphere 1976 (equations to 86 km, tabulated density to 1000 km)"
+                    .into()
+            }
         }
     }
 }

@@ -4,7 +4,8 @@
 //!
 //! Behaviour outside the table (MODEL.md §4):
 //! - above the top shell, density continues with the top shell's scale height
-//!   `H = Δh / ln(ρ_i/ρ_{i+1})` (log-linear extrapolation of the last shell);
+//!   `H = Δh / ln(ρ_i/ρ_{i+1})` (log-linear extrapolation of the last shell)
+//!   down to the floor [`DENSITY_FLOOR_KG_M3`];
 //!   temperature, pressure and speed of sound hold their top values;
 //! - below the bottom shell, density is extrapolated with the bottom shell's
 //!   slope and the other columns hold their bottom values. This only matters
@@ -15,11 +16,38 @@
 
 use super::{AtmosphereError, AtmosphereSample};
 
-/// Names of the built-in tables (embedded from `data/atmospheres/`).
-pub const BUILTIN_TABLES: &[&str] = &["mars-gram-mean"];
+/// Names of the built-in tables (embedded from `data/atmospheres/`, except
+/// `us76`, which is the U.S. Standard Atmosphere 1976 model sampled on a
+/// fine grid: see [`super::Us76`]).
+pub const BUILTIN_TABLES: &[&str] = &[
+    "venus-gram-mean",
+    "us76",
+    "mars-gram-mean",
+    "titan-gram-mean",
+    "jupiter-galileo-asi",
+    "uranus-gram-mean",
+    "neptune-gram-mean",
+];
 
-/// Mars-GRAM 2010 mean profile, embedded so an installed binary needs no data files.
+/// Densities extrapolated above a table's top (and below its bottom) never
+/// fall below this floor, kg/m³: 1e-20 kg/m³ is 10⁵ times less than the
+/// least dense shell of any shipped table (US76 at 1000 km, 3.6e-15), so
+/// the drag it leaves is negligible, and the density stays positive (no
+/// underflow to 0, whose logarithm a caller might take). A table whose own
+/// densities go below the floor keeps them: the floor is then its smallest
+/// density.
+pub const DENSITY_FLOOR_KG_M3: f64 = 1e-20;
+
+/// Embedded tables, so an installed binary needs no data files.
 const MARS_GRAM_MEAN_CSV: &str = include_str!("../../../../data/atmospheres/mars-gram-mean.csv");
+const VENUS_GRAM_MEAN_CSV: &str = include_str!("../../../../data/atmospheres/venus-gram-mean.csv");
+const TITAN_GRAM_MEAN_CSV: &str = include_str!("../../../../data/atmospheres/titan-gram-mean.csv");
+const JUPITER_GALILEO_ASI_CSV: &str =
+    include_str!("../../../../data/atmospheres/jupiter-galileo-asi.csv");
+const URANUS_GRAM_MEAN_CSV: &str =
+    include_str!("../../../../data/atmospheres/uranus-gram-mean.csv");
+const NEPTUNE_GRAM_MEAN_CSV: &str =
+    include_str!("../../../../data/atmospheres/neptune-gram-mean.csv");
 
 /// The built-in table called `name`.
 ///
@@ -31,6 +59,15 @@ const MARS_GRAM_MEAN_CSV: &str = include_str!("../../../../data/atmospheres/mars
 pub fn builtin_table(name: &str) -> Option<Table> {
     let text = match name {
         "mars-gram-mean" => MARS_GRAM_MEAN_CSV,
+        "venus-gram-mean" => VENUS_GRAM_MEAN_CSV,
+        "titan-gram-mean" => TITAN_GRAM_MEAN_CSV,
+        "jupiter-galileo-asi" => JUPITER_GALILEO_ASI_CSV,
+        "uranus-gram-mean" => URANUS_GRAM_MEAN_CSV,
+        "neptune-gram-mean" => NEPTUNE_GRAM_MEAN_CSV,
+        "us76" => {
+            let (h, rho, t, a) = super::us76::us76_table_columns();
+            return Table::new(name, h, rho, Some(t), None, Some(a)).ok();
+        }
         _ => return None,
     };
     // The embedded text is tested (tests::builtin_tables_parse), so this is `Some`.
@@ -60,6 +97,8 @@ pub struct Table {
     ln_density_slope: Vec<f64>,
     /// Densities as given, kg/m³ (returned exactly at the nodes).
     densities_kg_m3: Vec<f64>,
+    /// Lower bound of extrapolated densities: min([`DENSITY_FLOOR_KG_M3`], smallest density).
+    floor_kg_m3: f64,
     temperatures_k: Option<Vec<f64>>,
     pressures_pa: Option<Vec<f64>>,
     speeds_of_sound_m_s: Option<Vec<f64>>,
@@ -164,12 +203,16 @@ impl Table {
         let ln_density_slope = (0..n - 1)
             .map(|i| (ln_density[i + 1] - ln_density[i]) / (altitudes_m[i + 1] - altitudes_m[i]))
             .collect();
+        let floor_kg_m3 = densities_kg_m3
+            .iter()
+            .fold(DENSITY_FLOOR_KG_M3, |a, &b| a.min(b));
         Ok(Self {
             name,
             altitudes_m,
             ln_density,
             ln_density_slope,
             densities_kg_m3,
+            floor_kg_m3,
             temperatures_k,
             pressures_pa,
             speeds_of_sound_m_s,
@@ -309,6 +352,18 @@ impl Table {
     pub fn densities_kg_m3(&self) -> &[f64] {
         &self.densities_kg_m3
     }
+    /// Tabulated temperatures, K, if the table has them.
+    pub fn temperatures_k(&self) -> Option<&[f64]> {
+        self.temperatures_k.as_deref()
+    }
+    /// Tabulated pressures, Pa, if the table has them.
+    pub fn pressures_pa(&self) -> Option<&[f64]> {
+        self.pressures_pa.as_deref()
+    }
+    /// Tabulated speeds of sound, m/s, if the table has them.
+    pub fn speeds_of_sound_m_s(&self) -> Option<&[f64]> {
+        self.speeds_of_sound_m_s.as_deref()
+    }
     /// Whether the table has a speed-of-sound column (so Mach is available).
     pub fn has_speed_of_sound(&self) -> bool {
         self.speeds_of_sound_m_s.is_some()
@@ -353,7 +408,11 @@ impl Table {
         }
         // A plain multiply-add (not `f64::mul_add`, which is a slow libm call on
         // targets built without FMA).
-        (self.ln_density[p.shell] + self.ln_density_slope[p.shell] * p.offset_m).exp()
+        // Inside the table the value is ≥ the smallest density ≥ the floor, so
+        // the `max` only acts on extrapolation far above the top.
+        (self.ln_density[p.shell] + self.ln_density_slope[p.shell] * p.offset_m)
+            .exp()
+            .max(self.floor_kg_m3)
     }
 
     #[inline]

@@ -41,9 +41,9 @@ pub(crate) fn build(file: MissionFile, base_dir: &Path, p: &mut Problems) -> Mis
         &atmosphere,
         has_preset.then_some(planet.exponential_atmosphere),
     );
-    let table_name = atmosphere
-        .table
-        .or_else(|| has_preset.then(|| planet.default_table.to_string()));
+    let table_name = atmosphere.table.or_else(|| {
+        (has_preset && !planet.default_table.is_empty()).then(|| planet.default_table.to_string())
+    });
     let table = table_name.and_then(|t| load_table(p, &t, base_dir));
     let vehicle = build_vehicle(p, file.vehicle);
     let entry = build_entry(p, file.entry);
@@ -141,10 +141,7 @@ fn build_planet(p: &mut Problems, file: Option<PlanetFile>) -> (Planet, bool) {
 /// reported), so that the rest of the file is still checked without a
 /// cascade of "required without a preset" problems.
 fn stand_in_planet() -> Planet {
-    PRESET_NAMES
-        .first()
-        .and_then(|n| planet::preset(n))
-        .unwrap_or_else(|| custom_planet(1.0, 1.0))
+    planet::preset("mars").unwrap_or_else(|| custom_planet(1.0, 1.0))
 }
 
 fn custom_planet(radius_m: f64, mu_m3_s2: f64) -> Planet {
@@ -167,6 +164,7 @@ fn custom_planet(radius_m: f64, mu_m3_s2: f64) -> Planet {
         },
         default_table: "",
         interface_altitude_m: f64::NAN,
+        gas: None,
     }
 }
 
