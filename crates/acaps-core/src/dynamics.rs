@@ -73,11 +73,7 @@ impl Models {
             5 => (Table, J3, true),
             _ => return None,
         };
-        Some(Self {
-            atmosphere,
-            gravity,
-            rotating,
-        })
+        Some(Self { atmosphere, gravity, rotating })
     }
 
     /// The fidelity degree these models are, if they are one.
@@ -96,11 +92,7 @@ impl Models {
             GravityModel::J2 => "J2 gravity",
             GravityModel::J3 => "J2+J3 gravity",
         };
-        let rotation = if self.rotating {
-            "rotating planet"
-        } else {
-            "non-rotating planet"
-        };
+        let rotation = if self.rotating { "rotating planet" } else { "non-rotating planet" };
         match self.degree() {
             Some(d) => format!("degree {d}: {density}, {gravity}, {rotation}"),
             None => format!("custom: {density}, {gravity}, {rotation}"),
@@ -204,19 +196,8 @@ impl Dynamics {
             heat_rate_w_m2,
             heat_load_j_m2: heat_rate_w_m2 * time_s,
         };
-        let omega = if models.rotating {
-            planet.rotation_rad_s * time_s
-        } else {
-            0.0
-        };
-        let gravity = ZonalGravity::new(
-            planet.mu_m3_s2,
-            planet.radius_m,
-            planet.j2,
-            planet.j3,
-            models.gravity,
-        )
-        .canonical();
+        let omega = if models.rotating { planet.rotation_rad_s * time_s } else { 0.0 };
+        let gravity = ZonalGravity::new(planet.mu_m3_s2, planet.radius_m, planet.j2, planet.j3, models.gravity).canonical();
         Self {
             scales,
             models,
@@ -255,15 +236,7 @@ impl Dynamics {
 
     /// The canonical state of an entry (SI, radians, Vinh heading ψ);
     /// heat load starts at zero, mass at 1.
-    pub fn canonical_state(
-        &self,
-        altitude_m: f64,
-        longitude_rad: f64,
-        latitude_rad: f64,
-        speed_m_s: f64,
-        heading_rad: f64,
-        flight_path_angle_rad: f64,
-    ) -> [f64; N] {
+    pub fn canonical_state(&self, altitude_m: f64, longitude_rad: f64, latitude_rad: f64, speed_m_s: f64, heading_rad: f64, flight_path_angle_rad: f64) -> [f64; N] {
         let s = &self.scales;
         [
             (self.planet_radius_m + altitude_m) / s.length_m,
@@ -313,11 +286,7 @@ impl Dynamics {
         // T/(M g₀) → canonical acceleration T/m: × g₀R/V² / m̄ (MODEL.md §5).
         let thrust_per_mass = command.thrust_n / (self.scales.mass_kg * STANDARD_GRAVITY_M_S2);
         let thrust = thrust_per_mass * self.g0 / m;
-        let mass_rate = if command.thrust_n > 0.0 {
-            -thrust_per_mass * self.g0 / self.exhaust_speed
-        } else {
-            0.0
-        };
+        let mass_rate = if command.thrust_n > 0.0 { -thrust_per_mass * self.g0 / self.exhaust_speed } else { 0.0 };
         let (sin_a, cos_a) = command.alpha_rad.sin_cos();
         let (sin_s, cos_s) = command.bank_rad.sin_cos();
         let up = lift + thrust * sin_a;
@@ -332,8 +301,7 @@ impl Dynamics {
             a_w: up * sin_s,
             g_r,
             g_phi,
-            heat_rate: pow(rho, self.heating.density_exponent)
-                * pow(v, self.heating.velocity_exponent),
+            heat_rate: pow(rho, self.heating.density_exponent) * pow(v, self.heating.velocity_exponent),
             thrust,
             mass_rate,
         }
@@ -360,9 +328,7 @@ impl Dynamics {
         dx[PSI] = (f.a_w + g_w) / v_cos_g - (v / r) * cos_g * cos_psi * (sin_phi / cos_phi)
             + 2.0 * w * ((sin_g / cos_g) * cos_phi * sin_psi - sin_phi)
             - w * w * r * sin_phi * cos_phi * cos_psi / v_cos_g;
-        dx[GAMMA] = (f.a_n + g_n) / v
-            + (v / r) * cos_g
-            + 2.0 * w * cos_phi * cos_psi
+        dx[GAMMA] = (f.a_n + g_n) / v + (v / r) * cos_g + 2.0 * w * cos_phi * cos_psi
             + w * w * r * cos_phi * (cos_g * cos_phi + sin_g * sin_phi * sin_psi) / v;
         dx[MASS] = f.mass_rate;
         dx[HEAT] = f.heat_rate;

@@ -58,9 +58,7 @@ impl Heating {
     /// Heat rate, W/m².
     #[inline]
     pub fn heat_rate_w_m2(&self, density_kg_m3: f64, speed_m_s: f64, nose_radius_m: f64) -> f64 {
-        self.coefficient
-            * density_kg_m3.powf(self.density_exponent)
-            * speed_m_s.powf(self.velocity_exponent)
+        self.coefficient * density_kg_m3.powf(self.density_exponent) * speed_m_s.powf(self.velocity_exponent)
             / nose_radius_m.sqrt()
     }
 }

@@ -7,9 +7,7 @@ use std::path::Path;
 
 use acaps_core::guidance::{Command, Guidance, GuidanceInput, GuidanceRate};
 use acaps_core::mission::{GuidanceSpec, Mission};
-use acaps_core::simulate::{
-    simulate, simulate_with_guidance, SimulateOptions, SimulationError, Termination,
-};
+use acaps_core::simulate::{simulate, simulate_with_guidance, SimulateOptions, SimulationError, Termination};
 
 fn mars2007() -> Mission {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/mars2007.toml");
@@ -32,17 +30,9 @@ fn heat_load_is_the_integral_of_heat_rate() {
     let n = q.len() - 1; // 20 000 intervals
     assert_eq!(n % 2, 0);
     let h = 0.01;
-    let simpson = h / 3.0
-        * (q[0]
-            + q[n]
-            + (1..n)
-                .map(|i| if i % 2 == 1 { 4.0 * q[i] } else { 2.0 * q[i] })
-                .sum::<f64>());
+    let simpson = h / 3.0 * (q[0] + q[n] + (1..n).map(|i| if i % 2 == 1 { 4.0 * q[i] } else { 2.0 * q[i] }).sum::<f64>());
     let load = t.summary.heat_load_j_cm2;
-    assert!(
-        (load - simpson).abs() < 1e-6 * load,
-        "state {load} vs Simpson {simpson}"
-    );
+    assert!((load - simpson).abs() < 1e-6 * load, "state {load} vs Simpson {simpson}");
     assert_eq!(t.samples.last().unwrap().heat_load_j_cm2, load);
 }
 
@@ -59,27 +49,13 @@ fn extremes_are_located_exactly() {
     let s = &t.summary;
     // Same run, same extremes whatever the output step.
     assert_eq!(s.max_g_load, coarse.max_g_load);
-    let max = |f: fn(&acaps_core::simulate::Sample) -> f64| {
-        t.samples.iter().map(f).fold(f64::NEG_INFINITY, f64::max)
-    };
+    let max = |f: fn(&acaps_core::simulate::Sample) -> f64| t.samples.iter().map(f).fold(f64::NEG_INFINITY, f64::max);
     let (g, q) = (max(|x| x.g_load), max(|x| x.heat_rate_w_cm2));
-    let h_min = t
-        .samples
-        .iter()
-        .map(|x| x.altitude_m)
-        .fold(f64::INFINITY, f64::min);
-    assert!(
-        s.max_g_load >= g && s.max_g_load - g <= 1e-8 * g,
-        "{} vs {g}",
-        s.max_g_load
-    );
+    let h_min = t.samples.iter().map(|x| x.altitude_m).fold(f64::INFINITY, f64::min);
+    assert!(s.max_g_load >= g && s.max_g_load - g <= 1e-8 * g, "{} vs {g}", s.max_g_load);
     assert!(s.max_heat_rate_w_cm2 >= q && s.max_heat_rate_w_cm2 - q <= 1e-8 * q);
     assert!(s.min_altitude_m <= h_min && h_min - s.min_altitude_m < 1e-3);
-    let at_min = t
-        .samples
-        .iter()
-        .min_by(|a, b| a.altitude_m.total_cmp(&b.altitude_m))
-        .unwrap();
+    let at_min = t.samples.iter().min_by(|a, b| a.altitude_m.total_cmp(&b.altitude_m)).unwrap();
     assert!((at_min.time_s - s.time_of_min_altitude_s).abs() <= 0.0015);
     assert!(at_min.flight_path_angle_deg.abs() < 1e-3);
 }
@@ -102,17 +78,12 @@ fn periodic_guidance_is_called_on_every_tick() {
         }
         fn command(&mut self, input: &GuidanceInput<'_>) -> Command {
             self.calls.push(input.time_s);
-            self.had_derived &= input
-                .derived
-                .is_some_and(|d| d.density_kg_m3 > 0.0 && d.inertial_speed_m_s > 0.0);
+            self.had_derived &= input.derived.is_some_and(|d| d.density_kg_m3 > 0.0 && d.inertial_speed_m_s > 0.0);
             Command::default()
         }
     }
     let m = mars2007();
-    let mut law = Recorder {
-        calls: vec![],
-        had_derived: true,
-    };
+    let mut law = Recorder { calls: vec![], had_derived: true };
     let guided = simulate_with_guidance(&m, &mut law, &SimulateOptions::default()).unwrap();
     let reference = simulate(&m).unwrap();
     let end = guided.summary.final_state.time_s;
@@ -125,8 +96,7 @@ fn periodic_guidance_is_called_on_every_tick() {
     tight.simulation.rtol = 1e-13;
     let exact = simulate(&tight).unwrap().summary;
     for s in [&guided.summary, &reference.summary] {
-        let err_v = (s.final_state.speed_m_s - exact.final_state.speed_m_s).abs()
-            / exact.final_state.speed_m_s;
+        let err_v = (s.final_state.speed_m_s - exact.final_state.speed_m_s).abs() / exact.final_state.speed_m_s;
         let err_h = (s.min_altitude_m - exact.min_altitude_m).abs() / exact.min_altitude_m;
         println!("exit speed error {err_v:.2e}, minimum altitude error {err_h:.2e}");
         assert!(err_v < 1e-7 && err_h < 1e-7);
@@ -143,23 +113,14 @@ fn periodic_bank_reversal_changes_the_path() {
             GuidanceRate::Periodic { period_s: 1.0 }
         }
         fn command(&mut self, input: &GuidanceInput<'_>) -> Command {
-            let bank_rad = if input.time_s >= 100.0 {
-                std::f64::consts::PI
-            } else {
-                0.0
-            };
-            Command {
-                bank_rad,
-                ..Command::default()
-            }
+            let bank_rad = if input.time_s >= 100.0 { std::f64::consts::PI } else { 0.0 };
+            Command { bank_rad, ..Command::default() }
         }
     }
     let m = mars2007();
     let up = simulate(&m).unwrap();
     let reversed = simulate_with_guidance(&m, &mut Reverse, &SimulateOptions::default()).unwrap();
-    let at = |t: &acaps_core::simulate::Trajectory, time: f64| {
-        *t.samples.iter().find(|s| s.time_s == time).unwrap()
-    };
+    let at = |t: &acaps_core::simulate::Trajectory, time: f64| *t.samples.iter().find(|s| s.time_s == time).unwrap();
     assert_eq!(at(&reversed, 99.0).bank_deg, 0.0);
     assert_eq!(at(&reversed, 101.0).bank_deg, 180.0);
     assert!(at(&reversed, 150.0).altitude_m < at(&up, 150.0).altitude_m);
@@ -169,18 +130,11 @@ fn periodic_bank_reversal_changes_the_path() {
 fn surface_impact_ends_the_run_at_zero_altitude() {
     let mut m = mars2007();
     m.entry.flight_path_angle_deg = -30.0;
-    m.guidance = GuidanceSpec::Constant(Command {
-        bank_rad: std::f64::consts::PI,
-        ..Command::default()
-    });
+    m.guidance = GuidanceSpec::Constant(Command { bank_rad: std::f64::consts::PI, ..Command::default() });
     let t = simulate(&m).unwrap();
     assert_eq!(t.summary.termination, Termination::SurfaceImpact);
     // Event located to 1e-12 canonical time (~1 ns): altitude to ~1e-5 m.
-    assert!(
-        t.summary.final_state.altitude_m.abs() < 1e-3,
-        "{}",
-        t.summary.final_state.altitude_m
-    );
+    assert!(t.summary.final_state.altitude_m.abs() < 1e-3, "{}", t.summary.final_state.altitude_m);
     assert_eq!(t.summary.min_altitude_m, t.summary.final_state.altitude_m);
 }
 
@@ -206,13 +160,7 @@ fn flying_over_the_pole_is_a_clear_error() {
     m.simulation.duration_s = 600.0;
     let err = simulate(&m).unwrap_err();
     let text = err.to_string();
-    assert!(
-        matches!(
-            err,
-            SimulationError::Singular { .. } | SimulationError::Integrator { .. }
-        ),
-        "{text}"
-    );
+    assert!(matches!(err, SimulationError::Singular { .. } | SimulationError::Integrator { .. }), "{text}");
     assert!(text.contains("pole") || text.contains("latitude"), "{text}");
 }
 
@@ -222,27 +170,14 @@ fn flying_over_the_pole_is_a_clear_error() {
 fn descending_below_a_table_is_an_error() {
     let dir = std::env::temp_dir().join(format!("acaps-table-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(
-        dir.join("high.csv"),
-        "altitude_km,density_kg_m3\n40,2.357e-4\n80,2.022e-6\n130,1e-9\n",
-    )
-    .unwrap();
-    let text = std::fs::read_to_string(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/mars2007.toml"),
-    )
-    .unwrap();
+    std::fs::write(dir.join("high.csv"), "altitude_km,density_kg_m3\n40,2.357e-4\n80,2.022e-6\n130,1e-9\n").unwrap();
+    let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/mars2007.toml")).unwrap();
     let text = text.replace("table = \"mars-gram-mean\"", "table = \"high.csv\"");
     let mut m = Mission::from_toml_str(&text, "high", &dir).unwrap();
     m.entry.flight_path_angle_deg = -20.0;
-    m.guidance = GuidanceSpec::Constant(Command {
-        bank_rad: std::f64::consts::PI,
-        ..Command::default()
-    });
+    m.guidance = GuidanceSpec::Constant(Command { bank_rad: std::f64::consts::PI, ..Command::default() });
     let err = simulate(&m).unwrap_err();
-    assert!(
-        matches!(err, SimulationError::BelowAtmosphere { lower_limit_m, .. } if lower_limit_m == 40e3),
-        "{err}"
-    );
+    assert!(matches!(err, SimulationError::BelowAtmosphere { lower_limit_m, .. } if lower_limit_m == 40e3), "{err}");
     assert!(err.to_string().contains("40000 m"), "{err}");
     std::fs::remove_dir_all(&dir).ok();
 }
@@ -281,17 +216,9 @@ fn thrust_obeys_the_rocket_equation() {
     let g0_isp = 9.80665 * 300.0;
     let mass = 500.0 - 1000.0 * 100.0 / g0_isp;
     let f = &t.summary.final_state;
-    assert!(
-        (f.mass_kg - mass).abs() < 1e-12 * mass,
-        "{} vs {mass}",
-        f.mass_kg
-    );
+    assert!((f.mass_kg - mass).abs() < 1e-12 * mass, "{} vs {mass}", f.mass_kg);
     let dv = g0_isp * (500.0 / mass).ln();
-    assert!(
-        ((f.speed_m_s - 1000.0) - dv).abs() < 1e-8 * dv,
-        "{} vs {dv}",
-        f.speed_m_s - 1000.0
-    );
+    assert!(((f.speed_m_s - 1000.0) - dv).abs() < 1e-8 * dv, "{} vs {dv}", f.speed_m_s - 1000.0);
     assert_eq!(t.samples[5].thrust_n, 1000.0);
     // Thrust is a non-gravitational acceleration: the g-load is T/(m g₀).
     assert!((t.samples[0].g_load - 1000.0 / (500.0 * 9.80665)).abs() < 1e-12);
@@ -301,18 +228,8 @@ fn thrust_obeys_the_rocket_equation() {
 /// vacuum, the vehicle stops at the top and the run ends with that error.
 #[test]
 fn reaching_zero_speed_is_a_clear_error() {
-    let text = std::fs::read_to_string(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/mars2007.toml"),
-    )
-    .unwrap();
-    let mut m = Mission::from_toml_str(
-        &text,
-        "up",
-        Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("../../missions")
-            .as_path(),
-    )
-    .unwrap();
+    let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/mars2007.toml")).unwrap();
+    let mut m = Mission::from_toml_str(&text, "up", Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions").as_path()).unwrap();
     m.exponential.density_kg_m3 = 0.0;
     m.set_fidelity(1).unwrap();
     m.entry.altitude_m = 20e3;
@@ -320,9 +237,5 @@ fn reaching_zero_speed_is_a_clear_error() {
     m.entry.flight_path_angle_deg = 89.99;
     let err = simulate(&m).unwrap_err();
     assert!(matches!(err, SimulationError::Singular { .. }), "{err}");
-    assert!(
-        err.to_string()
-            .contains("speed relative to the planet is zero"),
-        "{err}"
-    );
+    assert!(err.to_string().contains("speed relative to the planet is zero"), "{err}");
 }

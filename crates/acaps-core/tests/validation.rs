@@ -11,18 +11,11 @@ use acaps_core::simulate::{simulate, Sample, Termination, Trajectory};
 
 /// A mission from parts of a TOML file (planet table, atmosphere table,
 /// vehicle table, entry table, simulation table).
-fn mission(
-    planet: &str,
-    atmosphere: &str,
-    vehicle: &str,
-    entry: &str,
-    simulation: &str,
-) -> Mission {
+fn mission(planet: &str, atmosphere: &str, vehicle: &str, entry: &str, simulation: &str) -> Mission {
     let text = format!(
         "name = \"validation\"\n[planet]\n{planet}\n[atmosphere]\n{atmosphere}\n[vehicle]\n{vehicle}\n[entry]\n{entry}\n[simulation]\n{simulation}\n"
     );
-    Mission::from_toml_str(&text, "validation", Path::new("."))
-        .unwrap_or_else(|e| panic!("{e}\n{text}"))
+    Mission::from_toml_str(&text, "validation", Path::new(".")).unwrap_or_else(|e| panic!("{e}\n{text}"))
 }
 
 fn run(m: &Mission) -> Trajectory {
@@ -35,33 +28,18 @@ fn run(m: &Mission) -> Trajectory {
 fn inertial(s: &Sample, radius_m: f64, omega: f64) -> ([f64; 3], [f64; 3]) {
     let r = radius_m + s.altitude_m;
     let (lat, lon) = (s.latitude_deg.to_radians(), s.longitude_deg.to_radians());
-    let (gam, az) = (
-        s.flight_path_angle_deg.to_radians(),
-        s.heading_deg.to_radians(),
-    );
+    let (gam, az) = (s.flight_path_angle_deg.to_radians(), s.heading_deg.to_radians());
     let up = [lat.cos() * lon.cos(), lat.cos() * lon.sin(), lat.sin()];
     let east = [-lon.sin(), lon.cos(), 0.0];
     let north = [-lat.sin() * lon.cos(), -lat.sin() * lon.sin(), lat.cos()];
     // Azimuth clockwise from north: east component sin A, north cos A.
-    let (vu, ve, vn) = (
-        s.speed_m_s * gam.sin(),
-        s.speed_m_s * gam.cos() * az.sin(),
-        s.speed_m_s * gam.cos() * az.cos(),
-    );
+    let (vu, ve, vn) = (s.speed_m_s * gam.sin(), s.speed_m_s * gam.cos() * az.sin(), s.speed_m_s * gam.cos() * az.cos());
     let p: Vec<f64> = (0..3).map(|i| r * up[i]).collect();
-    let mut v: Vec<f64> = (0..3)
-        .map(|i| vu * up[i] + ve * east[i] + vn * north[i])
-        .collect();
+    let mut v: Vec<f64> = (0..3).map(|i| vu * up[i] + ve * east[i] + vn * north[i]).collect();
     v[0] -= omega * p[1];
     v[1] += omega * p[0];
     let th = omega * s.time_s;
-    let rot = |a: &[f64]| {
-        [
-            th.cos() * a[0] - th.sin() * a[1],
-            th.sin() * a[0] + th.cos() * a[1],
-            a[2],
-        ]
-    };
+    let rot = |a: &[f64]| [th.cos() * a[0] - th.sin() * a[1], th.sin() * a[0] + th.cos() * a[1], a[2]];
     (rot(&p), rot(&v))
 }
 
@@ -74,8 +52,7 @@ fn vec_rel(a: [f64; 3], b: [f64; 3]) -> f64 {
     d / (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]).sqrt()
 }
 
-const MARS_VACUUM: &str =
-    "exponential = { density_kg_m3 = 0.0, reference_altitude_m = 0.0, scale_height_m = 11.1e3 }";
+const MARS_VACUUM: &str = "exponential = { density_kg_m3 = 0.0, reference_altitude_m = 0.0, scale_height_m = 11.1e3 }";
 const PROBE: &str = "mass_kg = 500.0\narea_m2 = 2.0\ncl = 0.0\ncd = 1.0\nnose_radius_m = 0.5";
 
 /// Exo-atmospheric flight (ρ = 0) for hours: energy, angular-momentum
@@ -106,11 +83,7 @@ fn vacuum_flight_conserves_two_body_invariants() {
             );
             let t = run(&m);
             assert_eq!(t.summary.termination, Termination::TimeLimit);
-            let omega = if fidelity == 2 {
-                m.planet.rotation_rad_s
-            } else {
-                0.0
-            };
+            let omega = if fidelity == 2 { m.planet.rotation_rad_s } else { 0.0 };
             let mu = m.planet.mu_m3_s2;
             let (r0, v0) = inertial(&t.samples[0], m.planet.radius_m, omega);
             let el0 = elements(r0, v0, mu);
@@ -121,18 +94,11 @@ fn vacuum_flight_conserves_two_body_invariants() {
                 let el = elements(r, v, mu);
                 assert_eq!(el.conic, conic, "conic type changed at t = {} s", s.time_s);
                 worst.0 = worst.0.max(rel(el.energy, el0.energy));
-                worst.1 = worst
-                    .1
-                    .max(vec_rel(el.angular_momentum, el0.angular_momentum));
-                worst.2 = worst
-                    .2
-                    .max(vec_rel(el.eccentricity_vector, el0.eccentricity_vector));
+                worst.1 = worst.1.max(vec_rel(el.angular_momentum, el0.angular_momentum));
+                worst.2 = worst.2.max(vec_rel(el.eccentricity_vector, el0.eccentricity_vector));
             }
             println!("fidelity {fidelity} {conic:?}: energy {:.2e}, h {:.2e}, e {:.2e} ({} samples over {hours} h)", worst.0, worst.1, worst.2, t.samples.len());
-            assert!(
-                worst.0 <= 1e-10 && worst.1 <= 1e-10 && worst.2 <= 1e-10,
-                "{worst:?}"
-            );
+            assert!(worst.0 <= 1e-10 && worst.1 <= 1e-10 && worst.2 <= 1e-10, "{worst:?}");
         }
     }
 }
@@ -163,11 +129,7 @@ fn conic_type_from_eccentricity_and_energy() {
         for s in &t.samples {
             let (rv, vv) = inertial(s, m.planet.radius_m, 0.0);
             let el = elements(rv, vv, mu);
-            assert_eq!(
-                el.conic, conic,
-                "speed {speed}: e = {} at t = {}",
-                el.eccentricity, s.time_s
-            );
+            assert_eq!(el.conic, conic, "speed {speed}: e = {} at t = {}", el.eccentricity, s.time_s);
             match conic {
                 ConicType::Circular | ConicType::Elliptic => assert!(el.energy < 0.0),
                 ConicType::Hyperbolic => assert!(el.energy > 0.0),
@@ -188,8 +150,7 @@ fn conic_type_from_eccentricity_and_energy() {
 /// (12.77 g₀ at 41.91 km, V 4549 m/s).
 #[test]
 fn ballistic_entry_matches_allen_eggers() {
-    let (rho0, h_scale, beta, ve, gamma): (f64, f64, f64, f64, f64) =
-        (1.225, 7200.0, 300.0, 7500.0, 5f64.to_radians());
+    let (rho0, h_scale, beta, ve, gamma): (f64, f64, f64, f64, f64) = (1.225, 7200.0, 300.0, 7500.0, 5f64.to_radians());
     let h0 = 120e3;
     let sg = gamma.sin();
     let v_ae = |h: f64| ve * (-rho0 * h_scale * (-h / h_scale).exp() / (2.0 * beta * sg)).exp();
@@ -208,11 +169,7 @@ fn ballistic_entry_matches_allen_eggers() {
     let v_star = ve * (-0.5f64).exp();
     // Closed form vs the numerical peak: curvature residual 1.7e-5 (above),
     // integration error ~1e-10 (rtol 1e-13, altitude resolution 0.06 m).
-    assert!(
-        rel(t.summary.max_g_load, a_max) < 1e-4,
-        "a_max {} vs {a_max}",
-        t.summary.max_g_load
-    );
+    assert!(rel(t.summary.max_g_load, a_max) < 1e-4, "a_max {} vs {a_max}", t.summary.max_g_load);
     // Against CLOSED-FORM.md's printed values (4 significant digits, so
     // rounding up to 5e-4 relative): 1e-3.
     assert!(rel(t.summary.max_g_load, 12.77) < 1e-3);
@@ -239,10 +196,8 @@ fn ballistic_entry_matches_allen_eggers() {
 }
 
 const EARTH: &str = "radius_m = 6378.137e3\nmu_m3_s2 = 3.986004418e14";
-const EARTH_EXPONENTIAL: &str =
-    "exponential = { density_kg_m3 = 1.225, reference_altitude_m = 0.0, scale_height_m = 7200.0 }";
-const EARTH_HEATING: &str =
-    "[heating]\ncoefficient = 1.7623e-4\ndensity_exponent = 0.5\nvelocity_exponent = 3.0";
+const EARTH_EXPONENTIAL: &str = "exponential = { density_kg_m3 = 1.225, reference_altitude_m = 0.0, scale_height_m = 7200.0 }";
+const EARTH_HEATING: &str = "[heating]\ncoefficient = 1.7623e-4\ndensity_exponent = 0.5\nvelocity_exponent = 3.0";
 
 /// Lifting entry against the equilibrium glide (CLOSED-FORM.md):
 /// V = √(g r / (1 + ρ r (L/D) / (2β))). Non-rotating Earth, exponential
@@ -257,8 +212,7 @@ const EARTH_HEATING: &str =
 /// steepens and the relation (rightly) fails: the test also checks that.
 #[test]
 fn lifting_entry_follows_the_equilibrium_glide() {
-    let (mu, radius, h_scale, rho0, beta, ld): (f64, f64, f64, f64, f64, f64) =
-        (3.986004418e14, 6378.137e3, 7200.0, 1.225, 300.0, 1.0);
+    let (mu, radius, h_scale, rho0, beta, ld): (f64, f64, f64, f64, f64, f64) = (3.986004418e14, 6378.137e3, 7200.0, 1.225, 300.0, 1.0);
     let k = ld / (2.0 * beta); // ρ r k is the glide's lift term
     let v0: f64 = 7000.0;
     let mut h0: f64 = 78e3;
@@ -281,29 +235,14 @@ fn lifting_entry_follows_the_equilibrium_glide() {
         let r = radius + s.altitude_m;
         (mu / r / (1.0 + s.density_kg_m3 * r * k)).sqrt()
     };
-    let glide: Vec<&Sample> = t
-        .samples
-        .iter()
-        .filter(|s| s.flight_path_angle_deg.abs() < 0.5)
-        .collect();
-    let worst = glide
-        .iter()
-        .map(|s| rel(s.speed_m_s, v_eq(s)))
-        .fold(0.0, f64::max);
+    let glide: Vec<&Sample> = t.samples.iter().filter(|s| s.flight_path_angle_deg.abs() < 0.5).collect();
+    let worst = glide.iter().map(|s| rel(s.speed_m_s, v_eq(s))).fold(0.0, f64::max);
     let v_end = glide.last().unwrap().speed_m_s;
     println!("equilibrium glide: {} samples with |γ| < 0.5° (V 7000 to {v_end:.0} m/s), worst relative speed difference {worst:.5}", glide.len());
-    assert!(
-        glide.len() > 500 && v_end < 4500.0,
-        "{} samples, down to {v_end} m/s",
-        glide.len()
-    );
+    assert!(glide.len() > 500 && v_end < 4500.0, "{} samples, down to {v_end} m/s", glide.len());
     assert!(worst < 0.01, "worst {worst}");
     // Outside the validity region (steep final descent) it does not hold.
-    let steep = t
-        .samples
-        .iter()
-        .find(|s| s.flight_path_angle_deg < -20.0)
-        .unwrap();
+    let steep = t.samples.iter().find(|s| s.flight_path_angle_deg < -20.0).unwrap();
     assert!(rel(steep.speed_m_s, v_eq(steep)) > 0.05);
 }
 
@@ -361,22 +300,14 @@ fn crossing_table_shells_is_continuous() {
     let t = run(&m);
     let table = m.table.as_ref().unwrap();
     let (h, rho) = (table.altitudes_m(), table.densities_kg_m3());
-    let max_slope = (0..h.len() - 1)
-        .map(|i| (rho[i] / rho[i + 1]).ln() / (h[i + 1] - h[i]))
-        .fold(0.0, f64::max);
+    let max_slope = (0..h.len() - 1).map(|i| (rho[i] / rho[i + 1]).ln() / (h[i + 1] - h[i])).fold(0.0, f64::max);
     let mut crossings = 0;
     for w in t.samples.windows(2) {
         let (a, b) = (&w[0], &w[1]);
         let dh = (b.altitude_m - a.altitude_m).abs();
         let dln = (b.density_kg_m3 / a.density_kg_m3).ln().abs();
-        assert!(
-            dln <= max_slope * dh * (1.0 + 1e-9) + 1e-12,
-            "density jump at t = {}: {dln} for dh {dh}",
-            a.time_s
-        );
-        if h.iter()
-            .any(|&hb| (a.altitude_m - hb) * (b.altitude_m - hb) < 0.0)
-        {
+        assert!(dln <= max_slope * dh * (1.0 + 1e-9) + 1e-12, "density jump at t = {}: {dln} for dh {dh}", a.time_s);
+        if h.iter().any(|&hb| (a.altitude_m - hb) * (b.altitude_m - hb) < 0.0) {
             crossings += 1;
         }
     }
@@ -388,14 +319,8 @@ fn crossing_table_shells_is_continuous() {
     tight.simulation.rtol = 1e-13;
     let reference = run(&tight);
     let (a, b) = (&t.summary.final_state, &reference.summary.final_state);
-    assert!(
-        rel(a.speed_m_s, b.speed_m_s) < 1e-6 && rel(a.time_s, b.time_s) < 1e-6,
-        "{a:?} vs {b:?}"
-    );
-    assert!(
-        crossings >= 10,
-        "the test path crossed only {crossings} shell boundaries"
-    );
+    assert!(rel(a.speed_m_s, b.speed_m_s) < 1e-6 && rel(a.time_s, b.time_s) < 1e-6, "{a:?} vs {b:?}");
+    assert!(crossings >= 10, "the test path crossed only {crossings} shell boundaries");
 }
 
 /// The shipped missions fly to atmospheric exit with a captured-looking
@@ -412,28 +337,15 @@ fn shipped_missions_run() {
         assert!(s.max_g_load > 0.1 && s.max_heat_rate_w_cm2 > 1.0 && s.heat_load_j_cm2 > 0.0);
         for sample in &t.samples {
             for c in acaps_core::simulate::COLUMNS {
-                assert!(
-                    (c.get)(sample).is_finite(),
-                    "{name}: {} not finite at t = {}",
-                    c.name,
-                    sample.time_s
-                );
+                assert!((c.get)(sample).is_finite(), "{name}: {} not finite at t = {}", c.name, sample.time_s);
             }
             assert!(sample.mach.is_some_and(f64::is_finite));
         }
         // The summary's extremes bound the sampled values (they are located
         // exactly, samples are on a 1 s grid).
         let max_g = t.samples.iter().map(|x| x.g_load).fold(0.0, f64::max);
-        let max_q = t
-            .samples
-            .iter()
-            .map(|x| x.heat_rate_w_cm2)
-            .fold(0.0, f64::max);
-        let min_h = t
-            .samples
-            .iter()
-            .map(|x| x.altitude_m)
-            .fold(f64::INFINITY, f64::min);
+        let max_q = t.samples.iter().map(|x| x.heat_rate_w_cm2).fold(0.0, f64::max);
+        let min_h = t.samples.iter().map(|x| x.altitude_m).fold(f64::INFINITY, f64::min);
         assert!(s.max_g_load >= max_g && s.max_g_load < max_g * 1.01);
         assert!(s.max_heat_rate_w_cm2 >= max_q && s.max_heat_rate_w_cm2 < max_q * 1.01);
         assert!(s.min_altitude_m <= min_h && s.min_altitude_m > min_h - 100.0);

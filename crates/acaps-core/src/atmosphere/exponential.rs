@@ -25,22 +25,12 @@ mod tests {
     /// (one exp rounding: 1e-15 relative).
     #[test]
     fn reference_and_one_scale_height() {
-        let e = Exponential {
-            density_kg_m3: 0.020,
-            reference_altitude_m: 7e3,
-            scale_height_m: 11.1e3,
-        };
+        let e = Exponential { density_kg_m3: 0.020, reference_altitude_m: 7e3, scale_height_m: 11.1e3 };
         assert_eq!(e.density(7e3), 0.020);
         let above = e.density(7e3 + 11.1e3);
-        assert!(
-            ((above - 0.020 / std::f64::consts::E) / above).abs() < 1e-15,
-            "{above}"
-        );
+        assert!(((above - 0.020 / std::f64::consts::E) / above).abs() < 1e-15, "{above}");
         // Two scale heights below: ρ₀ e².
         let below = e.density(7e3 - 2.0 * 11.1e3);
-        assert!(
-            ((below - 0.020 * std::f64::consts::E.powi(2)) / below).abs() < 1e-15,
-            "{below}"
-        );
+        assert!(((below - 0.020 * std::f64::consts::E.powi(2)) / below).abs() < 1e-15, "{below}");
     }
 }

@@ -61,8 +61,7 @@ impl Elements {
     }
     /// Period 2π √(a³/μ) for closed orbits.
     pub fn period(&self, mu: f64) -> Option<f64> {
-        self.apoapsis_radius()
-            .map(|_| TAU * (self.semi_major_axis.powi(3) / mu).sqrt())
+        self.apoapsis_radius().map(|_| TAU * (self.semi_major_axis.powi(3) / mu).sqrt())
     }
     /// Time from the current point to the next apoapsis passage (closed
     /// orbits), from Kepler's equation.
@@ -72,8 +71,7 @@ impl Elements {
         let nu = self.true_anomaly;
         // Eccentric anomaly from the true anomaly (half-angle form, valid on
         // the whole circle with atan2).
-        let ecc_anomaly =
-            2.0 * ((1.0 - e).sqrt() * (0.5 * nu).sin()).atan2((1.0 + e).sqrt() * (0.5 * nu).cos());
+        let ecc_anomaly = 2.0 * ((1.0 - e).sqrt() * (0.5 * nu).sin()).atan2((1.0 + e).sqrt() * (0.5 * nu).cos());
         let mean_anomaly = (ecc_anomaly - e * ecc_anomaly.sin()).rem_euclid(TAU);
         Some(((PI - mean_anomaly).rem_euclid(TAU)) / TAU * period)
     }
@@ -83,11 +81,7 @@ fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
 fn norm(a: [f64; 3]) -> f64 {
     dot(a, a).sqrt()
@@ -111,11 +105,7 @@ pub fn elements(r: [f64; 3], v: [f64; 3], mu: f64) -> Elements {
     let h = cross(r, v);
     let hn = norm(h);
     let vxh = cross(v, h);
-    let e_vec = [
-        vxh[0] / mu - r[0] / rn,
-        vxh[1] / mu - r[1] / rn,
-        vxh[2] / mu - r[2] / rn,
-    ];
+    let e_vec = [vxh[0] / mu - r[0] / rn, vxh[1] / mu - r[1] / rn, vxh[2] / mu - r[2] / rn];
     let e = norm(e_vec);
     let energy = 0.5 * dot(v, v) - mu / rn;
     let conic = if e < CONIC_TOLERANCE {
@@ -127,40 +117,25 @@ pub fn elements(r: [f64; 3], v: [f64; 3], mu: f64) -> Elements {
     } else {
         ConicType::Hyperbolic
     };
-    let semi_major_axis = if conic == ConicType::Parabolic {
-        f64::INFINITY
-    } else {
-        -mu / (2.0 * energy)
-    };
+    let semi_major_axis = if conic == ConicType::Parabolic { f64::INFINITY } else { -mu / (2.0 * energy) };
     let inclination = (h[2] / hn).clamp(-1.0, 1.0).acos();
     // Node vector n = ẑ × h.
     let node = [-h[1], h[0], 0.0];
     let nn = norm(node);
     let equatorial = nn < CONIC_TOLERANCE * hn;
-    let raan = if equatorial {
-        0.0
-    } else {
-        node[1].atan2(node[0]).rem_euclid(TAU)
-    };
+    let raan = if equatorial { 0.0 } else { node[1].atan2(node[0]).rem_euclid(TAU) };
     let circular = conic == ConicType::Circular;
     // Reference direction in the orbit plane from which ω and ν are measured.
     let reference = if equatorial { [1.0, 0.0, 0.0] } else { node };
     let signed = |from: [f64; 3], to: [f64; 3]| -> f64 {
         // Angle from `from` to `to`, positive in the sense of h.
         let a = angle(from, to);
-        if dot(cross(from, to), h) < 0.0 {
-            TAU - a
-        } else {
-            a
-        }
+        if dot(cross(from, to), h) < 0.0 { TAU - a } else { a }
     };
     let (arg_periapsis, true_anomaly) = if circular {
         (0.0, signed(reference, r).rem_euclid(TAU))
     } else {
-        (
-            signed(reference, e_vec).rem_euclid(TAU),
-            signed(e_vec, r).rem_euclid(TAU),
-        )
+        (signed(reference, e_vec).rem_euclid(TAU), signed(e_vec, r).rem_euclid(TAU))
     };
     Elements {
         conic,
@@ -187,26 +162,14 @@ mod tests {
     /// i = 87.870°, Ω = 227.89°, ω = 53.38°, ν = 92.335°.
     #[test]
     fn vallado_example_2_5() {
-        let el = elements(
-            [6524.834, 6862.875, 6448.296],
-            [4.901327, 5.533756, -1.976341],
-            398_600.441_8,
-        );
+        let el = elements([6524.834, 6862.875, 6448.296], [4.901327, 5.533756, -1.976341], 398_600.441_8);
         assert_eq!(el.conic, ConicType::Elliptic);
         // Vallado prints 3 decimals (km) and 6 (e), angles to 0.01° or 0.001°;
         // his p carries the rounding of his intermediate values (ours differs
         // by 8 m in 11 068 km, 7e-7 relative, the precision of the 7-digit
         // velocity inputs), hence 1e-2 km on p.
-        assert!(
-            (el.semi_latus_rectum - 11_067.79).abs() < 1e-2,
-            "p {}",
-            el.semi_latus_rectum
-        );
-        assert!(
-            (el.semi_major_axis - 36_127.343).abs() < 2e-2,
-            "a {}",
-            el.semi_major_axis
-        );
+        assert!((el.semi_latus_rectum - 11_067.79).abs() < 1e-2, "p {}", el.semi_latus_rectum);
+        assert!((el.semi_major_axis - 36_127.343).abs() < 2e-2, "a {}", el.semi_major_axis);
         assert!((el.eccentricity - 0.832853).abs() < 1e-6);
         assert!((el.inclination.to_degrees() - 87.870).abs() < 1e-3);
         assert!((el.raan.to_degrees() - 227.89).abs() < 1e-2);

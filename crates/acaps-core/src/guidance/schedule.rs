@@ -77,23 +77,12 @@ mod tests {
     use super::*;
 
     fn node(t: f64, bank: f64, alpha: f64, thrust: f64) -> ScheduleNode {
-        ScheduleNode {
-            time_s: t,
-            command: Command {
-                bank_rad: bank,
-                alpha_rad: alpha,
-                thrust_n: thrust,
-            },
-        }
+        ScheduleNode { time_s: t, command: Command { bank_rad: bank, alpha_rad: alpha, thrust_n: thrust } }
     }
 
     #[test]
     fn interpolates_every_channel_linearly_and_holds_ends() {
-        let s = ScheduledGuidance::new(vec![
-            node(10.0, 0.0, 0.1, 0.0),
-            node(20.0, 1.0, 0.3, 100.0),
-            node(40.0, -1.0, 0.3, 0.0),
-        ]);
+        let s = ScheduledGuidance::new(vec![node(10.0, 0.0, 0.1, 0.0), node(20.0, 1.0, 0.3, 100.0), node(40.0, -1.0, 0.3, 0.0)]);
         assert_eq!(s.at(0.0), s.nodes()[0].command);
         let c = s.at(15.0);
         assert!((c.bank_rad - 0.5).abs() < 1e-15);

@@ -49,25 +49,13 @@ pub(crate) fn maximise(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, tol: f64) 
             e = if x >= xm { a - x } else { b - x };
             d = CGOLD * e;
         }
-        let u = if d.abs() >= tol1 {
-            x + d
-        } else {
-            x + tol1.copysign(d)
-        };
+        let u = if d.abs() >= tol1 { x + d } else { x + tol1.copysign(d) };
         let fu = -f(u);
         if fu <= fx {
-            if u >= x {
-                a = x
-            } else {
-                b = x
-            }
+            if u >= x { a = x } else { b = x }
             (v, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
         } else {
-            if u < x {
-                a = u
-            } else {
-                b = u
-            }
+            if u < x { a = u } else { b = u }
             if fu <= fw || w == x {
                 (v, fv, w, fw) = (w, fw, u, fu);
             } else if fu <= fv || v == x || v == w {
@@ -97,25 +85,13 @@ pub(crate) struct PeakTracker<const N: usize> {
 
 impl<const N: usize> PeakTracker<N> {
     pub fn new(t0: f64, f0: f64) -> Self {
-        Self {
-            previous: None,
-            f_before: f64::NEG_INFINITY,
-            f_last: f0,
-            best: (t0, f0),
-        }
+        Self { previous: None, f_before: f64::NEG_INFINITY, f_last: f0, best: (t0, f0) }
     }
 
     /// Reports the step `segment` (possibly cut at `t_end` by a terminal
     /// event) whose end value is `f_end`; `f` evaluates the output from a
     /// time and a state.
-    pub fn push(
-        &mut self,
-        segment: DenseSegment<N>,
-        t_end: f64,
-        f_end: f64,
-        t_tol: f64,
-        mut f: impl FnMut(f64, &[f64; N]) -> f64,
-    ) {
+    pub fn push(&mut self, segment: DenseSegment<N>, t_end: f64, f_end: f64, t_tol: f64, mut f: impl FnMut(f64, &[f64; N]) -> f64) {
         if self.f_last >= self.f_before && self.f_last > f_end {
             let previous = self.previous;
             let start = previous.map_or(segment.t_start(), |p| p.t_start());

@@ -23,8 +23,7 @@ use thiserror::Error;
 
 use crate::dynamics::{Dynamics, GAMMA, LAT, N, R, V};
 use crate::guidance::{
-    Command, ConstantGuidance, Guidance, GuidanceDerived, GuidanceInput, GuidanceRate,
-    ScheduledGuidance,
+    Command, ConstantGuidance, Guidance, GuidanceDerived, GuidanceInput, GuidanceRate, ScheduledGuidance,
 };
 use crate::integrator::{find_root, Dopri5, IntegratorError, OdeSystem, Options};
 use crate::mission::{GuidanceSpec, Mission, MissionError};
@@ -104,10 +103,7 @@ pub fn simulate(mission: &Mission) -> Result<Trajectory, SimulationError> {
 }
 
 /// Flies `mission` with its own guidance.
-pub fn simulate_with_options(
-    mission: &Mission,
-    options: &SimulateOptions,
-) -> Result<Trajectory, SimulationError> {
+pub fn simulate_with_options(mission: &Mission, options: &SimulateOptions) -> Result<Trajectory, SimulationError> {
     let mut law = guidance_law(&mission.guidance);
     simulate_with_guidance(mission, law.as_mut(), options)
 }
@@ -127,14 +123,7 @@ pub fn dynamics(mission: &Mission) -> Result<Dynamics, SimulationError> {
     // (keeps ρ̄ near 1 at the surface); 1 kg/m³ for a vacuum mission.
     let rho0 = mission.exponential.density_kg_m3;
     let reference_density = if rho0 > 0.0 { rho0 } else { 1.0 };
-    Ok(Dynamics::new(
-        &mission.planet,
-        atmosphere,
-        reference_density,
-        &mission.vehicle,
-        mission.heating,
-        mission.simulation.models,
-    ))
+    Ok(Dynamics::new(&mission.planet, atmosphere, reference_density, &mission.vehicle, mission.heating, mission.simulation.models))
 }
 
 /// Flies `mission` with the guidance law `guidance`.
@@ -168,11 +157,7 @@ impl System<'_> {
             Some(c) => c,
             None => {
                 let state = self.dynamics.flight_state(x);
-                self.guidance.command(&GuidanceInput {
-                    time_s: t * self.time_s,
-                    state: &state,
-                    derived: None,
-                })
+                self.guidance.command(&GuidanceInput { time_s: t * self.time_s, state: &state, derived: None })
             }
         }
     }
@@ -256,12 +241,7 @@ impl<'a> Flight<'a> {
             GuidanceRate::Periodic { period_s } => Some(period_s),
             GuidanceRate::Continuous => None,
         };
-        let mut system = System {
-            dynamics,
-            guidance,
-            held: None,
-            time_s: tau,
-        };
+        let mut system = System { dynamics, guidance, held: None, time_s: tau };
         if periodic.is_some() {
             system.held = Some(periodic_command(&mut system, 0.0, &x0, &Command::default()));
         }
@@ -307,12 +287,7 @@ impl<'a> Flight<'a> {
 
     fn run(&mut self) -> Result<(), SimulationError> {
         while self.termination.is_none() {
-            let t_stop = self
-                .stops
-                .get(self.next_stop)
-                .copied()
-                .unwrap_or(self.t_end)
-                .min(self.t_end);
+            let t_stop = self.stops.get(self.next_stop).copied().unwrap_or(self.t_end).min(self.t_end);
             let x_before = *self.integ.x();
             if let Err(source) = self.integ.step(&mut self.system, t_stop) {
                 let t = self.integ.t();
@@ -353,11 +328,7 @@ impl<'a> Flight<'a> {
         let mut below_table = None;
         let crossing = |level: f64, rising: bool| -> Option<f64> {
             let (ga, gb) = (xa[R] - level, xb[R] - level);
-            let crosses = if rising {
-                ga < 0.0 && gb >= 0.0
-            } else {
-                ga > 0.0 && gb <= 0.0
-            };
+            let crosses = if rising { ga < 0.0 && gb >= 0.0 } else { ga > 0.0 && gb <= 0.0 };
             crosses.then(|| find_root(&seg, &|_t, x: &[f64; N]| x[R] - level, ga, gb, EVENT_T_TOL))
         };
         if let Some(t) = crossing(self.r_interface, true) {
@@ -378,12 +349,7 @@ impl<'a> Flight<'a> {
         if let Some(t) = below_table {
             return Err(SimulationError::BelowAtmosphere {
                 time_s: t * self.system.time_s,
-                lower_limit_m: self
-                    .system
-                    .dynamics
-                    .atmosphere()
-                    .lower_limit_m()
-                    .unwrap_or(0.0),
+                lower_limit_m: self.system.dynamics.atmosphere().lower_limit_m().unwrap_or(0.0),
             });
         }
         let t_cut = cut.map_or(t1, |(t, _)| t);
@@ -392,13 +358,7 @@ impl<'a> Flight<'a> {
 
         // Minimum altitude: γ crossing zero upward (MODEL.md §9 needs it).
         if xa[GAMMA] < 0.0 && xb[GAMMA] >= 0.0 {
-            let t = find_root(
-                &seg,
-                &|_t, x: &[f64; N]| x[GAMMA],
-                xa[GAMMA],
-                xb[GAMMA],
-                EVENT_T_TOL,
-            );
+            let t = find_root(&seg, &|_t, x: &[f64; N]| x[GAMMA], xa[GAMMA], xb[GAMMA], EVENT_T_TOL);
             if t <= t_cut {
                 let h = dynamics.altitude_m(&seg.eval(t));
                 if h < self.min_altitude.1 {
@@ -423,18 +383,16 @@ impl<'a> Flight<'a> {
                 }
                 let x = seg.eval(t);
                 let c = self.system.command(t, &x);
-                self.samples.push(Sample {
-                    time_s,
-                    ..output::sample(dynamics, t, &x, &c)
-                });
+                self.samples.push(Sample { time_s, ..output::sample(dynamics, t, &x, &c) });
                 self.next_output += 1;
             }
         }
 
         // Peaks of heat rate and g-load.
         let system = &mut self.system;
-        let heat =
-            |_t: f64, x: &[f64; N]| -> f64 { dynamics.forces(x, &Command::default()).heat_rate };
+        let heat = |_t: f64, x: &[f64; N]| -> f64 {
+            dynamics.forces(x, &Command::default()).heat_rate
+        };
         let f_end = heat(t_cut, &x_cut);
         self.heat.push(seg, t_cut, f_end, PEAK_T_TOL, heat);
         let mut g = |t: f64, x: &[f64; N]| -> f64 {
@@ -459,27 +417,16 @@ impl<'a> Flight<'a> {
 
     /// Time in seconds of canonical time t (the end exactly at the limit).
     fn seconds(&self, t: f64) -> f64 {
-        if t >= self.t_end {
-            self.duration_s
-        } else {
-            t * self.system.time_s
-        }
+        if t >= self.t_end { self.duration_s } else { t * self.system.time_s }
     }
 
     /// Records the final sample at (t, x) if it is not already the last one.
     fn finish_at(&mut self, t: f64, x: [f64; N]) {
         if self.samples_on {
             let t_s = self.seconds(t);
-            if self
-                .samples
-                .last()
-                .is_none_or(|s| (s.time_s - t_s).abs() > 1e-9 * t_s.max(1.0))
-            {
+            if self.samples.last().is_none_or(|s| (s.time_s - t_s).abs() > 1e-9 * t_s.max(1.0)) {
                 let c = self.system.command(t, &x);
-                self.samples.push(Sample {
-                    time_s: t_s,
-                    ..output::sample(self.system.dynamics, t, &x, &c)
-                });
+                self.samples.push(Sample { time_s: t_s, ..output::sample(self.system.dynamics, t, &x, &c) });
             }
         }
         self.final_tx = Some((t, x));
@@ -519,10 +466,7 @@ impl<'a> Flight<'a> {
                 wall_time_s: started.elapsed().as_secs_f64(),
             },
         };
-        Trajectory {
-            samples: self.samples,
-            summary,
-        }
+        Trajectory { samples: self.samples, summary }
     }
 }
 
@@ -537,17 +481,11 @@ fn periodic_command(system: &mut System<'_>, t: f64, x: &[f64; N], held: &Comman
     let derived = GuidanceDerived {
         density_kg_m3: f.density_kg_m3,
         dynamic_pressure_pa: 0.5 * f.density_kg_m3 * state.speed_m_s * state.speed_m_s,
-        g_load: (f.a_s * f.a_s + f.a_n * f.a_n + f.a_w * f.a_w).sqrt() * s.acceleration_m_s2()
-            / STANDARD_GRAVITY_M_S2,
+        g_load: (f.a_s * f.a_s + f.a_n * f.a_n + f.a_w * f.a_w).sqrt() * s.acceleration_m_s2() / STANDARD_GRAVITY_M_S2,
         heat_rate_w_m2: f.heat_rate * s.heat_rate_w_m2,
-        inertial_speed_m_s: (vel[0] * vel[0] + vel[1] * vel[1] + vel[2] * vel[2]).sqrt()
-            * s.speed_m_s,
+        inertial_speed_m_s: (vel[0] * vel[0] + vel[1] * vel[1] + vel[2] * vel[2]).sqrt() * s.speed_m_s,
     };
-    system.guidance.command(&GuidanceInput {
-        time_s: t * system.time_s,
-        state: &state,
-        derived: Some(&derived),
-    })
+    system.guidance.command(&GuidanceInput { time_s: t * system.time_s, state: &state, derived: Some(&derived) })
 }
 
 /// An error if `x` is at a singularity of the equations (MODEL.md §8).
@@ -572,17 +510,7 @@ fn check_singular(dynamics: &Dynamics, t: f64, x: &[f64; N]) -> Result<(), Simul
     })
 }
 
-fn integrator_error(
-    dynamics: &Dynamics,
-    t: f64,
-    x: &[f64; N],
-    source: IntegratorError,
-) -> SimulationError {
+fn integrator_error(dynamics: &Dynamics, t: f64, x: &[f64; N], source: IntegratorError) -> SimulationError {
     let s = dynamics.flight_state(x);
-    SimulationError::Integrator {
-        time_s: t * dynamics.scales().time_s,
-        altitude_m: s.altitude_m,
-        speed_m_s: s.speed_m_s,
-        source,
-    }
+    SimulationError::Integrator { time_s: t * dynamics.scales().time_s, altitude_m: s.altitude_m, speed_m_s: s.speed_m_s, source }
 }

@@ -94,11 +94,7 @@ sample_columns! {
 pub(crate) fn wrap_deg(deg: f64) -> f64 {
     let w = deg.rem_euclid(360.0);
     // rem_euclid can return 360.0 for tiny negative inputs.
-    if w >= 360.0 {
-        0.0
-    } else {
-        w
-    }
+    if w >= 360.0 { 0.0 } else { w }
 }
 
 /// Computes every post-flight variable at canonical time `t` and state `x`
@@ -113,11 +109,7 @@ pub(crate) fn sample(dynamics: &Dynamics, t: f64, x: &[f64; N], command: &Comman
     let altitude_m = dynamics.altitude_m(x);
     let to_g = acc / STANDARD_GRAVITY_M_S2;
     let (tangential_g, normal_g, binormal_g) = (f.a_s * to_g, f.a_n * to_g, f.a_w * to_g);
-    let mach = dynamics
-        .atmosphere()
-        .sample(altitude_m)
-        .speed_of_sound_m_s
-        .map(|a| speed_m_s / a);
+    let mach = dynamics.atmosphere().sample(altitude_m).speed_of_sound_m_s.map(|a| speed_m_s / a);
 
     // Inertial frame: the planet-fixed axes at t = 0, so rotate by Ω t.
     let (pos, vel) = dynamics.position_velocity(x);
@@ -151,8 +143,7 @@ pub(crate) fn sample(dynamics: &Dynamics, t: f64, x: &[f64; N], command: &Comman
         tangential_g,
         normal_g,
         binormal_g,
-        g_load: (tangential_g * tangential_g + normal_g * normal_g + binormal_g * binormal_g)
-            .sqrt(),
+        g_load: (tangential_g * tangential_g + normal_g * normal_g + binormal_g * binormal_g).sqrt(),
         lift_n: f.lift * acc * mass_kg,
         drag_n: f.drag * acc * mass_kg,
         dynamic_pressure_pa: 0.5 * f.density_kg_m3 * speed_m_s * speed_m_s,
