@@ -92,6 +92,7 @@ pub fn preflight(m: &Mission) -> String {
         acaps_core::vehicle::Aerodynamics::DragPolar { cl, cd0, k } => {
             let _ = writeln!(s, "    CL, CD0, K (polar)      {cl}, {cd0}, {k}");
         }
+        acaps_core::vehicle::Aerodynamics::Table(ref t) => { let _ = writeln!(s, "    CL, CD                  table `{}` ({} Mach numbers x {} angles of attack)", t.name, t.machs().len(), t.alphas_rad().len()); }
     }
     let _ = writeln!(s, "    L/D                     {:.4}", v.lift_to_drag());
     let _ = writeln!(s, "    ballistic coefficient   {:.2} kg/m^2", v.ballistic_coefficient_kg_m2());

@@ -13,7 +13,7 @@
 
 use crate::atmosphere::Atmosphere;
 use crate::guidance::{Command, FlightState};
-use crate::planet::{GravityModel, Planet, ZonalGravity};
+use crate::planet::{Gas, GravityModel, Planet, ZonalGravity};
 use crate::vehicle::{Aerodynamics, Heating, Vehicle};
 use crate::STANDARD_GRAVITY_M_S2;
 
@@ -164,6 +164,9 @@ pub struct Dynamics {
     g0: f64,
     /// Exhaust speed g₀ Isp / V.
     exhaust_speed: f64,
+    /// Whether the aerodynamics need Mach, and the planet's gas for Mach
+    /// from temperature where the atmosphere has no speed of sound.
+    mach: Option<Option<Gas>>,
 }
 
 impl Dynamics {
@@ -210,7 +213,18 @@ impl Dynamics {
             area: density_kg_m3 * vehicle.area_m2 * length_m / mass_kg,
             g0: STANDARD_GRAVITY_M_S2 * length_m / (speed_m_s * speed_m_s),
             exhaust_speed: STANDARD_GRAVITY_M_S2 * vehicle.isp_s / speed_m_s,
+            mach: vehicle.aerodynamics.needs_mach().then_some(planet.gas),
         }
+    }
+
+    /// Mach number at `altitude_m` and relative speed `speed_m_s`: from the
+    /// atmosphere's speed of sound, else from its temperature with the
+    /// planet's gas (`a = √(γ R T)`), else `None` (MODEL.md §4).
+    pub fn mach(&self, altitude_m: f64, speed_m_s: f64) -> Option<f64> {
+        let s = self.atmosphere.sample(altitude_m);
+        let gas = self.mach.flatten();
+        let a = s.speed_of_sound_m_s.or_else(|| Some(gas?.speed_of_sound_m_s(s.temperature_k?)))?;
+        Some(speed_m_s / a)
     }
 
     /// The canonical scales.
@@ -276,11 +290,15 @@ impl Dynamics {
     #[inline]
     pub fn forces(&self, x: &[f64; N], command: &Command) -> Forces {
         let (r, phi, v, m) = (x[R], x[LAT], x[V], x[MASS]);
-        let density_kg_m3 = self.atmosphere.density(self.altitude_m(x));
+        let altitude_m = self.altitude_m(x);
+        let density_kg_m3 = self.atmosphere.density(altitude_m);
         let rho = density_kg_m3 / self.scales.density_kg_m3;
-        // Mach is not needed by the constant aerodynamic models (a later
-        // issue's tables get it from the atmosphere's speed of sound).
-        let (cl, cd) = self.aerodynamics.coefficients(command.alpha_rad, None);
+        // Mach only for the aerodynamic tables (the hot path skips it otherwise).
+        let mach = match self.mach {
+            Some(_) => self.mach(altitude_m, v * self.scales.speed_m_s),
+            None => None,
+        };
+        let (cl, cd) = self.aerodynamics.coefficients(command.alpha_rad, mach);
         let k = 0.5 * rho * v * v * self.area / m;
         let (lift, drag) = (k * cl, k * cd);
         // T/(M g₀) → canonical acceleration T/m: × g₀R/V² / m̄ (MODEL.md §5).

@@ -20,6 +20,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+pub mod aero;
 pub mod atmosphere;
 pub mod design;
 pub mod dynamics;

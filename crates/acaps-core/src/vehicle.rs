@@ -8,17 +8,26 @@ pub enum Aerodynamics {
     Constant { cl: f64, cd: f64 },
     /// Constant C_L and the drag polar C_D = C_D0 + K C_L² (MODEL.md §2).
     DragPolar { cl: f64, cd0: f64, k: f64 },
+    /// C_L and C_D tabulated against Mach number (and α): [`crate::aero`].
+    Table(crate::aero::AeroTable),
 }
 
 impl Aerodynamics {
-    /// (C_L, C_D). α and Mach are accepted for the table models of a later
-    /// issue; the constant models ignore them.
+    /// (C_L, C_D) at angle of attack `alpha_rad` and Mach number `mach`.
+    /// The constant models ignore both; a table without a Mach number uses
+    /// its highest Mach number (the hypersonic limit).
     #[inline]
-    pub fn coefficients(&self, _alpha_rad: f64, _mach: Option<f64>) -> (f64, f64) {
-        match *self {
-            Aerodynamics::Constant { cl, cd } => (cl, cd),
-            Aerodynamics::DragPolar { cl, cd0, k } => (cl, cd0 + k * cl * cl),
+    pub fn coefficients(&self, alpha_rad: f64, mach: Option<f64>) -> (f64, f64) {
+        match self {
+            Aerodynamics::Constant { cl, cd } => (*cl, *cd),
+            Aerodynamics::DragPolar { cl, cd0, k } => (*cl, cd0 + k * cl * cl),
+            Aerodynamics::Table(t) => t.coefficients(alpha_rad, mach),
         }
+    }
+    /// Whether the coefficients depend on the Mach number (so the dynamics
+    /// must compute it).
+    pub fn needs_mach(&self) -> bool {
+        matches!(self, Aerodynamics::Table(_))
     }
 }
 
@@ -33,7 +42,8 @@ pub struct Vehicle {
 }
 
 impl Vehicle {
-    /// Ballistic coefficient β = m / (C_D A), kg/m², at α = 0.
+    /// Ballistic coefficient β = m / (C_D A), kg/m², at α = 0 (and, for a
+    /// table, its highest Mach number).
     pub fn ballistic_coefficient_kg_m2(&self) -> f64 {
         let (_, cd) = self.aerodynamics.coefficients(0.0, None);
         self.mass_kg / (cd * self.area_m2)

@@ -167,15 +167,15 @@ impl ProfileFamily {
         Ok(family)
     }
 
-    /// Reads a GRAM Monte Carlo file (`Var_X` in km); the path is the name.
-    pub fn from_gram_monte_carlo_file(path: &Path) -> Result<Self, AtmosphereError> {
+    /// Reads a GRAM Monte Carlo file; the path is the name. GRAM's own files
+    /// have the altitude in `Var_X`, km.
+    pub fn from_gram_monte_carlo_file(
+        path: &Path,
+        altitude_column: &str,
+        altitude_unit: AltitudeUnit,
+    ) -> Result<Self, AtmosphereError> {
         let text = read(path)?;
-        Self::from_gram_monte_carlo_str(
-            &path.display().to_string(),
-            &text,
-            "Var_X",
-            AltitudeUnit::Kilometers,
-        )
+        Self::from_gram_monte_carlo_str(&path.display().to_string(), &text, altitude_column, altitude_unit)
     }
 
     /// Number of profiles.

@@ -7,11 +7,15 @@
 
 use std::path::Path;
 
-use crate::atmosphere::{builtin_table, Exponential, Table, BUILTIN_TABLES};
+use crate::aero::{builtin_aero_table, AeroTable, BUILTIN_AERO_TABLES};
+use crate::atmosphere::{
+    builtin_table, AltitudeUnit, AtmosphereError, ColumnSpec, Exponential, GramDensity, ProfileFamily, Table,
+    BUILTIN_TABLES,
+};
 use crate::planet::{self, Planet, PRESET_NAMES};
 use crate::vehicle::{Aerodynamics, Heating, Vehicle};
 
-use super::file::{AtmosphereFile, EntryFile, MissionFile, PlanetFile, VehicleFile};
+use super::file::{AtmosphereFile, EntryFile, MissionFile, PlanetFile, TableSource, TableSpecFile, VehicleFile};
 use super::settings::{build_guidance, build_simulation};
 use super::suggest;
 use super::validate::{fmt_num, normalise_deg, Problems};
@@ -41,11 +45,16 @@ pub(crate) fn build(file: MissionFile, base_dir: &Path, p: &mut Problems) -> Mis
         &atmosphere,
         has_preset.then_some(planet.exponential_atmosphere),
     );
-    let table_name = atmosphere.table.or_else(|| {
-        (has_preset && !planet.default_table.is_empty()).then(|| planet.default_table.to_string())
+    let table_source = atmosphere.table.or_else(|| {
+        (has_preset && !planet.default_table.is_empty())
+            .then(|| TableSource::Name(planet.default_table.to_string()))
     });
-    let table = table_name.and_then(|t| load_table(p, &t, base_dir));
-    let vehicle = build_vehicle(p, file.vehicle);
+    let table = match table_source {
+        Some(TableSource::Name(t)) => load_table(p, &t, base_dir),
+        Some(TableSource::Spec(spec)) => load_table_spec(p, spec, base_dir),
+        None => None,
+    };
+    let vehicle = build_vehicle(p, file.vehicle, base_dir);
     let entry = build_entry(p, file.entry);
     let guidance = build_guidance(p, file.guidance);
     let simulation = build_simulation(
@@ -281,7 +290,189 @@ fn load_table(p: &mut Problems, value: &str, base_dir: &Path) -> Option<Table> {
     }
 }
 
-fn build_vehicle(p: &mut Problems, file: Option<VehicleFile>) -> Vehicle {
+/// Formats of `table = { file = …, format = … }`.
+const TABLE_FORMATS: &[&str] = &["csv", "columns", "gram-monte-carlo"];
+
+/// A column number ≥ 0 from the file (problem on `field` otherwise).
+fn column_index(p: &mut Problems, field: &str, value: Option<i64>) -> Option<usize> {
+    let v = value?;
+    match usize::try_from(v) {
+        Ok(c) => Some(c),
+        Err(_) => {
+            p.push(field, v.to_string(), "must be a column number ≥ 0 (columns are counted from 0)");
+            None
+        }
+    }
+}
+
+/// `table = { file = …, format = …, … }`: a CSV, whitespace-column or GRAM
+/// Monte Carlo file, relative to `base_dir`.
+fn load_table_spec(p: &mut Problems, spec: TableSpecFile, base_dir: &Path) -> Option<Table> {
+    let key = |k: &str| format!("atmosphere.table.{k}");
+    let Some(file) = spec.file.clone() else {
+        p.required(&key("file"), "the table file, a path relative to the mission file");
+        return None;
+    };
+    let column_keys_given = spec.altitude_column.is_some()
+        || spec.density_column.is_some()
+        || spec.temperature_column.is_some()
+        || spec.pressure_column.is_some()
+        || spec.speed_of_sound_column.is_some();
+    let format = spec.format.clone().unwrap_or_else(|| {
+        if spec.profile.is_some() || spec.density.is_some() {
+            "gram-monte-carlo".into()
+        } else if column_keys_given || spec.altitude_unit.is_some() {
+            "columns".into()
+        } else {
+            "csv".into()
+        }
+    });
+    if !TABLE_FORMATS.contains(&format.as_str()) {
+        p.push(&key("format"), format!("{format:?}"), format!("unknown table format; {}", suggest::hint(&format, TABLE_FORMATS)));
+        return None;
+    }
+    // Keys that the chosen format does not use.
+    let used: &[&str] = match format.as_str() {
+        "csv" => &[],
+        "columns" => &["altitude_column", "altitude_unit", "density_column", "temperature_column", "pressure_column", "speed_of_sound_column"],
+        _ => &["altitude_column", "altitude_unit", "profile", "density"],
+    };
+    let given = [
+        ("altitude_column", spec.altitude_column.is_some()),
+        ("altitude_unit", spec.altitude_unit.is_some()),
+        ("density_column", spec.density_column.is_some()),
+        ("temperature_column", spec.temperature_column.is_some()),
+        ("pressure_column", spec.pressure_column.is_some()),
+        ("speed_of_sound_column", spec.speed_of_sound_column.is_some()),
+        ("profile", spec.profile.is_some()),
+        ("density", spec.density.is_some()),
+    ];
+    let mut bad = false;
+    for (k, is_given) in given {
+        if is_given && !used.contains(&k) {
+            p.push(&key(k), "(given)", format!("not used by format = {format:?} (the CSV format names its columns in its header; column keys need format = \"columns\", profile and density format = \"gram-monte-carlo\")"));
+            bad = true;
+        }
+    }
+    let unit = match spec.altitude_unit.as_deref() {
+        None => None,
+        Some(u) => match AltitudeUnit::parse(u) {
+            Some(unit) => Some(unit),
+            None => {
+                p.push(&key("altitude_unit"), format!("{u:?}"), format!("not an altitude unit; allowed: {}", suggest::list(AltitudeUnit::NAMES)));
+                bad = true;
+                None
+            }
+        },
+    };
+    let path = base_dir.join(&file);
+    if !path.is_file() {
+        p.push(&key("file"), format!("{file:?}"), format!("file not found: {}", path.display()));
+        return None;
+    }
+    let result: Result<Table, AtmosphereError> = match format.as_str() {
+        "csv" => Table::from_csv_file(&path),
+        "columns" => {
+            let altitude = match &spec.altitude_column {
+                None => {
+                    p.required(&key("altitude_column"), "the altitude column number (from 0)");
+                    None
+                }
+                Some(toml::Value::Integer(i)) => column_index(p, &key("altitude_column"), Some(*i)),
+                Some(other) => {
+                    p.push(&key("altitude_column"), other.to_string(), "must be a column number ≥ 0 with format = \"columns\"");
+                    None
+                }
+            };
+            if spec.density_column.is_none() {
+                p.required(&key("density_column"), "the density column number (from 0), kg/m³");
+            }
+            if unit.is_none() && spec.altitude_unit.is_none() {
+                p.required(&key("altitude_unit"), &format!("the unit of the altitude column: {}", suggest::list(AltitudeUnit::NAMES)));
+            }
+            let density = column_index(p, &key("density_column"), spec.density_column);
+            let temperature_column = column_index(p, &key("temperature_column"), spec.temperature_column);
+            let pressure_column = column_index(p, &key("pressure_column"), spec.pressure_column);
+            let speed_of_sound_column = column_index(p, &key("speed_of_sound_column"), spec.speed_of_sound_column);
+            let (Some(altitude_column), Some(density_column), Some(altitude_unit)) = (altitude, density, unit) else {
+                return None;
+            };
+            if bad {
+                return None;
+            }
+            let spec = ColumnSpec { altitude_column, altitude_unit, density_column, temperature_column, pressure_column, speed_of_sound_column };
+            Table::from_columns_file(&path, &spec)
+        }
+        _ => {
+            let altitude_name = match &spec.altitude_column {
+                None => "Var_X".to_string(),
+                Some(toml::Value::String(s)) => s.clone(),
+                Some(other) => {
+                    p.push(&key("altitude_column"), other.to_string(), "must be a column name from the file's header (e.g. \"Var_X\") with format = \"gram-monte-carlo\"");
+                    return None;
+                }
+            };
+            let density = match spec.density.as_deref() {
+                None => Some(GramDensity::Total),
+                Some(d) => GramDensity::parse(d).or_else(|| {
+                    p.push(&key("density"), format!("{d:?}"), format!("not a GRAM density column; allowed: {}", suggest::list(GramDensity::NAMES)));
+                    None
+                }),
+            };
+            let profile = match spec.profile {
+                None => Some(0),
+                Some(i) => usize::try_from(i).ok().or_else(|| {
+                    p.push(&key("profile"), i.to_string(), "must be a profile number ≥ 0 (profiles are counted from 0)");
+                    None
+                }),
+            };
+            let (Some(density), Some(profile)) = (density, profile) else { return None };
+            if bad {
+                return None;
+            }
+            let unit = unit.unwrap_or(AltitudeUnit::Kilometers);
+            ProfileFamily::from_gram_monte_carlo_file(&path, &altitude_name, unit)
+                .and_then(|family| family.profile(profile, density))
+        }
+    };
+    match result {
+        Ok(t) => Some(t),
+        Err(AtmosphereError::Column { field, value, message, source_name }) => {
+            p.push(&key(&field), value, format!("{message} (in {source_name})"));
+            None
+        }
+        Err(e) => {
+            p.push(&key("file"), format!("{file:?}"), format!("invalid atmosphere table: {e}"));
+            None
+        }
+    }
+}
+
+/// `vehicle.aero_table`: a built-in name, else a file relative to `base_dir`.
+fn load_aero_table(p: &mut Problems, value: &str, base_dir: &Path) -> Option<AeroTable> {
+    let field = "vehicle.aero_table";
+    if let Some(t) = builtin_aero_table(value) {
+        return Some(t);
+    }
+    let path = base_dir.join(value);
+    if !path.is_file() {
+        p.push(
+            field,
+            format!("{value:?}"),
+            format!("not a built-in aerodynamic table (known: {}) and file not found: {}", suggest::list(BUILTIN_AERO_TABLES), path.display()),
+        );
+        return None;
+    }
+    match AeroTable::from_csv_file(&path) {
+        Ok(t) => Some(t),
+        Err(e) => {
+            p.push(field, format!("{value:?}"), format!("invalid aerodynamic table: {e}"));
+            None
+        }
+    }
+}
+
+fn build_vehicle(p: &mut Problems, file: Option<VehicleFile>, base_dir: &Path) -> Vehicle {
     if file.is_none() {
         p.required("vehicle", "a [vehicle] table with mass_kg, area_m2, cl, cd (or cd0 and drag_polar_k), nose_radius_m");
     }
@@ -300,13 +491,29 @@ fn build_vehicle(p: &mut Problems, file: Option<VehicleFile>) -> Vehicle {
         "vehicle.area_m2",
         "aerodynamic reference area, m², > 0",
     );
-    let cl = need_v(f.cl, "vehicle.cl", "lift coefficient C_L (dimensionless)");
+    let aero_table = f.aero_table.as_deref();
+    let cl = if aero_table.is_some() {
+        f.cl.unwrap_or(f64::NAN)
+    } else {
+        need_v(f.cl, "vehicle.cl", "lift coefficient C_L (dimensionless)")
+    };
     let nose_radius_m = need_v(
         f.nose_radius_m,
         "vehicle.nose_radius_m",
         "nose radius, m, > 0",
     );
-    let aerodynamics = match (f.cd, f.cd0, f.drag_polar_k) {
+    let aerodynamics = if let Some(name) = aero_table {
+        for (k, given) in [("cl", f.cl.is_some()), ("cd", f.cd.is_some()), ("cd0", f.cd0.is_some()), ("drag_polar_k", f.drag_polar_k.is_some())] {
+            if given {
+                p.push(&format!("vehicle.{k}"), "(given)", "give either `aero_table` or constant coefficients (cl with cd, or cd0 and drag_polar_k), not both");
+            }
+        }
+        match load_aero_table(p, name, base_dir) {
+            Some(t) => Aerodynamics::Table(t),
+            None => Aerodynamics::Constant { cl: 0.0, cd: 1.0 },
+        }
+    } else {
+        match (f.cd, f.cd0, f.drag_polar_k) {
         (Some(cd), None, None) => Aerodynamics::Constant { cl, cd },
         (Some(cd), cd0, k) => {
             let given = if cd0.is_some() { "cd0" } else { "drag_polar_k" };
@@ -341,6 +548,7 @@ fn build_vehicle(p: &mut Problems, file: Option<VehicleFile>) -> Vehicle {
             );
             Aerodynamics::DragPolar { cl, cd0, k }
         }
+    }
     };
     // isp_s = 0 stands for "no engine"; an explicit value must be > 0.
     let isp_s = match f.isp_s {

@@ -38,7 +38,31 @@ pub(crate) struct PlanetFile {
 #[serde(deny_unknown_fields)]
 pub(crate) struct AtmosphereFile {
     pub exponential: Option<ExponentialFile>,
-    pub table: Option<String>,
+    pub table: Option<TableSource>,
+}
+
+/// `table = "name-or-path"` or `table = { file = …, … }`.
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+pub(crate) enum TableSource {
+    Name(String),
+    Spec(TableSpecFile),
+}
+
+/// `table = { file = …, format = …, altitude_column = …, … }`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct TableSpecFile {
+    pub file: Option<String>,
+    pub format: Option<String>,
+    pub altitude_column: Option<toml::Value>,
+    pub altitude_unit: Option<String>,
+    pub density_column: Option<i64>,
+    pub temperature_column: Option<i64>,
+    pub pressure_column: Option<i64>,
+    pub speed_of_sound_column: Option<i64>,
+    pub profile: Option<i64>,
+    pub density: Option<String>,
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -60,6 +84,7 @@ pub(crate) struct VehicleFile {
     pub drag_polar_k: Option<f64>,
     pub nose_radius_m: Option<f64>,
     pub isp_s: Option<f64>,
+    pub aero_table: Option<String>,
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -123,6 +148,10 @@ pub(crate) enum Kind {
     Boolean,
     Table(&'static [Key]),
     TableArray(&'static [Key]),
+    /// A string, or an inline table with these keys.
+    TextOrTable(&'static [Key]),
+    /// An integer or a string (a column number or a column name).
+    IntegerOrText,
 }
 
 impl Kind {
@@ -134,6 +163,8 @@ impl Kind {
             Kind::Boolean => "true or false",
             Kind::Table(_) => "a table",
             Kind::TableArray(_) => "an array of tables",
+            Kind::TextOrTable(_) => "a string or an inline table { file = … }",
+            Kind::IntegerOrText => "an integer (column number from 0) or a string (column name)",
         }
     }
 }
@@ -149,7 +180,7 @@ const fn key(name: &'static str, kind: Kind) -> Key {
     Key { name, kind }
 }
 
-use Kind::{Boolean, Integer, Number, Table, TableArray, Text};
+use Kind::{Boolean, Integer, IntegerOrText, Number, Table, TableArray, Text, TextOrTable};
 
 const PLANET: &[Key] = &[
     key("preset", Text),
@@ -164,7 +195,19 @@ const EXPONENTIAL: &[Key] = &[
     key("reference_altitude_m", Number),
     key("scale_height_m", Number),
 ];
-const ATMOSPHERE: &[Key] = &[key("exponential", Table(EXPONENTIAL)), key("table", Text)];
+const TABLE_SPEC: &[Key] = &[
+    key("file", Text),
+    key("format", Text),
+    key("altitude_column", IntegerOrText),
+    key("altitude_unit", Text),
+    key("density_column", Integer),
+    key("temperature_column", Integer),
+    key("pressure_column", Integer),
+    key("speed_of_sound_column", Integer),
+    key("profile", Integer),
+    key("density", Text),
+];
+const ATMOSPHERE: &[Key] = &[key("exponential", Table(EXPONENTIAL)), key("table", TextOrTable(TABLE_SPEC))];
 const VEHICLE: &[Key] = &[
     key("mass_kg", Number),
     key("area_m2", Number),
@@ -174,6 +217,7 @@ const VEHICLE: &[Key] = &[
     key("drag_polar_k", Number),
     key("nose_radius_m", Number),
     key("isp_s", Number),
+    key("aero_table", Text),
 ];
 const HEATING: &[Key] = &[
     key("coefficient", Number),
@@ -284,10 +328,12 @@ pub(crate) fn check_keys(
             (Kind::Integer, toml::Value::Integer(_))
             | (Kind::Text, toml::Value::String(_))
             | (Kind::Boolean, toml::Value::Boolean(_)) => true,
-            (Kind::Table(sub), toml::Value::Table(t)) => {
+            (Kind::Table(sub) | Kind::TextOrTable(sub), toml::Value::Table(t)) => {
                 check_keys(t, sub, &field, problems);
                 true
             }
+            (Kind::TextOrTable(_), toml::Value::String(_))
+            | (Kind::IntegerOrText, toml::Value::Integer(_) | toml::Value::String(_)) => true,
             (Kind::TableArray(sub), toml::Value::Array(items)) => {
                 let mut all_tables = true;
                 for (i, item) in items.iter_mut().enumerate() {
@@ -331,7 +377,8 @@ mod tests {
                 Kind::Integer => toml::Value::Integer(1),
                 Kind::Text => toml::Value::String("x".into()),
                 Kind::Boolean => toml::Value::Boolean(true),
-                Kind::Table(sub) => toml::Value::Table(full(sub)),
+                Kind::Table(sub) | Kind::TextOrTable(sub) => toml::Value::Table(full(sub)),
+                Kind::IntegerOrText => toml::Value::Integer(1),
                 Kind::TableArray(sub) => toml::Value::Array(vec![toml::Value::Table(full(sub))]),
             };
             t.insert(k.name.to_string(), v);

@@ -195,12 +195,12 @@ pub(crate) fn check_vehicle(p: &mut Problems, v: &Vehicle) {
     p.positive("vehicle.area_m2", v.area_m2, "m²");
     p.positive("vehicle.nose_radius_m", v.nose_radius_m, "m");
     p.non_negative("vehicle.isp_s", v.isp_s, "s", " (0 or absent: no engine)");
-    match v.aerodynamics {
-        Aerodynamics::Constant { cl, cd } => {
+    match &v.aerodynamics {
+        &Aerodynamics::Constant { cl, cd } => {
             p.any_finite("vehicle.cl", cl, "dimensionless");
             p.positive("vehicle.cd", cd, "(dimensionless)");
         }
-        Aerodynamics::DragPolar { cl, cd0, k } => {
+        &Aerodynamics::DragPolar { cl, cd0, k } => {
             p.any_finite("vehicle.cl", cl, "dimensionless");
             p.positive("vehicle.cd0", cd0, "(dimensionless)");
             p.non_negative(
@@ -210,6 +210,8 @@ pub(crate) fn check_vehicle(p: &mut Problems, v: &Vehicle) {
                 " (C_D = cd0 + K C_L²)",
             );
         }
+        // Checked when the table was read (finite, C_D > 0, complete grid).
+        Aerodynamics::Table(_) => {}
     }
 }
 
@@ -411,6 +413,30 @@ pub(crate) fn check_atmosphere_available(p: &mut Problems, models: &Models, has_
     }
 }
 
+/// Mach-dependent aerodynamics need an atmosphere that gives the Mach
+/// number: a speed of sound, or a temperature and the planet's gas.
+pub(crate) fn check_mach_available(p: &mut Problems, m: &Mission) {
+    if !m.vehicle.aerodynamics.needs_mach() {
+        return;
+    }
+    let problem = match (m.simulation.models.atmosphere, &m.table) {
+        (AtmosphereKind::Exponential, _) => Some("the exponential atmosphere has no temperature or speed of sound; use a table atmosphere (fidelity 3–5 or simulation.atmosphere = \"table\")".to_string()),
+        (AtmosphereKind::Table, Some(t)) if !t.has_speed_of_sound() && (t.temperatures_k().is_none() || m.planet.gas.is_none()) => Some(format!(
+            "the atmosphere table `{}` has no speed of sound{}",
+            t.name,
+            if t.temperatures_k().is_none() { " and no temperature" } else { ", and the planet has no gas constants for a = √(γ R T)" }
+        )),
+        _ => None,
+    };
+    if let Some(why) = problem {
+        let name = match &m.vehicle.aerodynamics {
+            Aerodynamics::Table(t) => t.name.clone(),
+            _ => String::new(),
+        };
+        p.push("vehicle.aero_table", format!("{name:?}"), format!("the table needs the Mach number, but {why}"));
+    }
+}
+
 /// Every range check of a mission.
 pub(crate) fn check_mission(p: &mut Problems, m: &Mission) {
     if m.name.trim().is_empty() {
@@ -420,6 +446,7 @@ pub(crate) fn check_mission(p: &mut Problems, m: &Mission) {
     check_exponential(p, &m.exponential);
     check_atmosphere_available(p, &m.simulation.models, m.table.is_some());
     check_vehicle(p, &m.vehicle);
+    check_mach_available(p, m);
     check_heating(p, &m.heating);
     check_entry(p, &m.entry);
     check_guidance(p, &m.guidance, m.vehicle.isp_s);
