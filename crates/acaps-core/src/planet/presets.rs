@@ -14,9 +14,16 @@
 //!   weight), except where a comment says otherwise. They serve fidelity 1–2
 //!   and quick estimates; the tables serve fidelity 3–5;
 //! - ratio of specific heats γ: 1.4 (diatomic N₂/H₂, as the U.S. Standard
-//!   Atmosphere 1976 uses for air), 1.29 for CO₂ (c_p/c_v of CO₂ near 250 K).
-//!   Only used for Mach number when an atmosphere gives temperature but no
-//!   speed of sound (of the shipped tables, only Neptune's).
+//!   Atmosphere 1976 uses for air), 1.29 for CO₂ (c_p/c_v of CO₂ near 250 K),
+//!   5/3 for the cold H₂–He atmospheres of Uranus and Neptune (the
+//!   rotational temperature of H₂ is 85 K, so at 50–200 K its rotational
+//!   modes are largely frozen and γ approaches the monatomic 5/3; Uranus-GRAM's
+//!   tabulated speed of sound implies γ R ≈ 1.19 × (1.4 R*/M) below 450 km,
+//!   where 5/3 reproduces it to 1.5 % and 1.4 is 9 % low: tests/destinations.rs). Only used for the
+//!   Mach number when an atmosphere gives temperature but no speed of sound
+//!   (of the shipped tables, only Neptune's). Constant γ and molar mass hold
+//!   in the well-mixed lower atmosphere; above the homopause (Venus above
+//!   ~120 km, Mars above ~80 km) the real speed of sound is higher.
 
 use super::{Gas, Planet};
 use crate::atmosphere::Exponential;
@@ -203,7 +210,7 @@ fn saturn() -> Planet {
 /// Uranus. R 25 559 km (1 bar), μ 5 793 939 km³/s², J2 3.3433e-3,
 /// Ω −1.01237e-4 rad/s (retrograde, 17.24 h) — Horizons / NSSDC; J3 not
 /// given (0). C 6.645e-5 SI, interface 1000 km (Girija et al. 2022). 1-bar
-/// density 0.42 kg/m³, scale height 27.7 km, M 2.64 g/mol (NSSDC), γ 1.4.
+/// density 0.42 kg/m³, scale height 27.7 km, M 2.64 g/mol (NSSDC), γ 5/3.
 fn uranus() -> Planet {
     Planet {
         name: "uranus".into(),
@@ -216,14 +223,14 @@ fn uranus() -> Planet {
         exponential_atmosphere: exponential(0.42, 27.7e3),
         default_table: "uranus-gram-mean",
         interface_altitude_m: 1000e3,
-        gas: Some(Gas::from_molar_mass(2.64, 1.4)),
+        gas: Some(Gas::from_molar_mass(2.64, 5.0 / 3.0)),
     }
 }
 
 /// Neptune. R 24 764 km (1 bar), μ 6 835 100 km³/s², J2 3.411e-3,
 /// Ω 1.08338e-4 rad/s (16.11 h) — Horizons / NSSDC; J3 not given (0).
 /// C 6.719e-5 SI, interface 1000 km (Girija et al. 2022). 1-bar density
-/// 0.45 kg/m³, scale height 19.7 km, M 2.53 g/mol (NSSDC), γ 1.4.
+/// 0.45 kg/m³, scale height 19.7 km, M 2.53 g/mol (NSSDC), γ 5/3.
 fn neptune() -> Planet {
     Planet {
         name: "neptune".into(),
@@ -236,6 +243,6 @@ fn neptune() -> Planet {
         exponential_atmosphere: exponential(0.45, 19.7e3),
         default_table: "neptune-gram-mean",
         interface_altitude_m: 1000e3,
-        gas: Some(Gas::from_molar_mass(2.53, 1.4)),
+        gas: Some(Gas::from_molar_mass(2.53, 5.0 / 3.0)),
     }
 }
