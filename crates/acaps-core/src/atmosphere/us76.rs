@@ -213,13 +213,18 @@ fn molecular_weight_ratio(z_m: f64) -> f64 {
     MOLECULAR_WEIGHT_RATIO[k] + (MOLECULAR_WEIGHT_RATIO[k + 1] - MOLECULAR_WEIGHT_RATIO[k]) * f
 }
 
-/// The built-in table `us76`: the model sampled every 250 m to 86 km and
+/// The built-in table `us76`: the model sampled every 250 m (and at each
+/// layer base) to 86 km and
 /// every 1 km (to 200 km) and 5 km (to 1000 km) above, with its
 /// temperature and speed of sound (above 86 km `√(γ R* T / M₀)` with the
 /// sea-level molecular mass, an approximation the standard does not make).
 /// Columns: altitude, density, temperature, speed of sound.
 pub(crate) fn us76_table_columns() -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
     let mut altitudes: Vec<f64> = (0..344).map(|i| i as f64 * 250.0).collect();
+    // The layer bases as nodes: ln ρ has a kink where the temperature
+    // gradient changes, which a shell straddling it would smooth (~2e-3).
+    altitudes.extend(LAYERS[1..].iter().map(|&(h, _)| R0_M * h / (R0_M - h)));
+    altitudes.sort_by(f64::total_cmp);
     altitudes.extend((86..200).map(|km| km as f64 * 1e3));
     altitudes.extend((40..=200).map(|k| k as f64 * 5e3));
     let mut rho = Vec::with_capacity(altitudes.len());
