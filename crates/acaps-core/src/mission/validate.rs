@@ -404,7 +404,9 @@ pub(crate) fn check_simulation(p: &mut Problems, s: &SimulationSettings) {
 
 /// A table density model needs a table.
 pub(crate) fn check_atmosphere_available(p: &mut Problems, models: &Models, has_table: bool) {
-    if models.atmosphere == AtmosphereKind::Table && !has_table {
+    // A table that failed to load (a problem on one of its keys) already said why.
+    let reported = p.0.iter().any(|q| q.field.starts_with("atmosphere.table."));
+    if models.atmosphere == AtmosphereKind::Table && !has_table && !reported {
         p.push(
             "atmosphere.table",
             "(none)",
