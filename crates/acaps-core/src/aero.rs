@@ -22,7 +22,10 @@ const SPHERE_CONE_70_CSV: &str = include_str!("../../../data/aero/sphere-cone-70
 #[non_exhaustive]
 pub enum AeroError {
     #[error("{source_name}: {message}")]
-    Format { source_name: String, message: String },
+    Format {
+        source_name: String,
+        message: String,
+    },
     #[error("cannot read aerodynamic table {path}: {message}")]
     Io { path: String, message: String },
 }
@@ -82,14 +85,19 @@ impl AeroTable {
     /// assert!(AeroTable::from_csv_str("demo", "mach,cl,drag\n2,0.2,1.4\n").is_err());
     /// ```
     pub fn from_csv_str(name: &str, text: &str) -> Result<Self, AeroError> {
-        let err = |message: String| AeroError::Format { source_name: name.to_string(), message };
+        let err = |message: String| AeroError::Format {
+            source_name: name.to_string(),
+            message,
+        };
         let mut lines = text
             .lines()
             .enumerate()
             .map(|(i, l)| (i + 1, l.trim()))
             .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
         let Some((header_line, header)) = lines.next() else {
-            return Err(err("no header line (expected e.g. `mach,cl,cd` or `mach,alpha_deg,cl,cd`)".into()));
+            return Err(err(
+                "no header line (expected e.g. `mach,cl,cd` or `mach,alpha_deg,cl,cd`)".into(),
+            ));
         };
         let columns: Vec<&str> = header.split(',').map(str::trim).collect();
         for (j, c) in columns.iter().enumerate() {
@@ -100,12 +108,16 @@ impl AeroTable {
                 )));
             }
             if columns[..j].contains(c) {
-                return Err(err(format!("line {header_line}: column `{c}` appears twice")));
+                return Err(err(format!(
+                    "line {header_line}: column `{c}` appears twice"
+                )));
             }
         }
         let find = |c: &str| columns.iter().position(|x| *x == c);
         let (Some(jm), Some(jl), Some(jd)) = (find("mach"), find("cl"), find("cd")) else {
-            return Err(err(format!("line {header_line}: the columns mach, cl and cd are required")));
+            return Err(err(format!(
+                "line {header_line}: the columns mach, cl and cd are required"
+            )));
         };
         let ja = find("alpha_deg");
         let mut points: Vec<(f64, f64, f64, f64, usize)> = Vec::new(); // (alpha, mach, cl, cd, line)
@@ -123,13 +135,20 @@ impl AeroTable {
             for (j, f) in fields.iter().enumerate() {
                 match f.parse::<f64>() {
                     Ok(v) if v.is_finite() => values.push(v),
-                    _ => return Err(err(format!("line {line_no}, column {}: `{f}` is not a finite number", columns[j]))),
+                    _ => {
+                        return Err(err(format!(
+                            "line {line_no}, column {}: `{f}` is not a finite number",
+                            columns[j]
+                        )))
+                    }
                 }
             }
             let (mach, cl, cd) = (values[jm], values[jl], values[jd]);
             let alpha = ja.map_or(0.0, |j| values[j]);
             if mach < 0.0 {
-                return Err(err(format!("line {line_no}: mach must be ≥ 0, found {mach}")));
+                return Err(err(format!(
+                    "line {line_no}: mach must be ≥ 0, found {mach}"
+                )));
             }
             if cd <= 0.0 {
                 return Err(err(format!("line {line_no}: cd must be > 0, found {cd}")));
@@ -144,7 +163,10 @@ impl AeroTable {
         let machs = unique(points.iter().map(|p| p.1).collect());
         let alphas_deg = unique(points.iter().map(|p| p.0).collect());
         if machs.len() < 2 {
-            return Err(err(format!("a table needs at least 2 Mach numbers, found {}", machs.len())));
+            return Err(err(format!(
+                "a table needs at least 2 Mach numbers, found {}",
+                machs.len()
+            )));
         }
         let (na, nm) = (alphas_deg.len(), machs.len());
         let mut cl = vec![f64::NAN; na * nm];
@@ -154,7 +176,9 @@ impl AeroTable {
             let j = machs.partition_point(|&m| m < mach);
             let k = i * nm + j;
             if !cl[k].is_nan() {
-                return Err(err(format!("line {line_no}: a second point at mach {mach}, alpha_deg {alpha}")));
+                return Err(err(format!(
+                    "line {line_no}: a second point at mach {mach}, alpha_deg {alpha}"
+                )));
             }
             cl[k] = l;
             cd[k] = d;
@@ -166,13 +190,22 @@ impl AeroTable {
                 alphas_deg[k / nm]
             )));
         }
-        Ok(Self { name: name.to_string(), machs, alphas_rad: alphas_deg.iter().map(|a| a.to_radians()).collect(), cl, cd })
+        Ok(Self {
+            name: name.to_string(),
+            machs,
+            alphas_rad: alphas_deg.iter().map(|a| a.to_radians()).collect(),
+            cl,
+            cd,
+        })
     }
 
     /// Reads a table file; the path is the table's name.
     pub fn from_csv_file(path: &Path) -> Result<Self, AeroError> {
         let name = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| AeroError::Io { path: name.clone(), message: e.to_string() })?;
+        let text = std::fs::read_to_string(path).map_err(|e| AeroError::Io {
+            path: name.clone(),
+            message: e.to_string(),
+        })?;
         Self::from_csv_str(&name, &text)
     }
 

@@ -14,7 +14,8 @@ use acaps_core::mission::{Mission, MissionError};
 use acaps_core::planet::preset;
 use acaps_core::vehicle::{Aerodynamics, Vehicle};
 
-const GRID: &str = "# demo\nalpha_deg,mach,cl,cd\n0,2,0.0,1.0\n0,10,0.0,2.0\n-10,2,0.2,0.9\n-10,10,0.4,1.8\n";
+const GRID: &str =
+    "# demo\nalpha_deg,mach,cl,cd\n0,2,0.0,1.0\n0,10,0.0,2.0\n-10,2,0.2,0.9\n-10,10,0.4,1.8\n";
 
 /// Linear interpolation in Mach, bilinear with α, end values held outside,
 /// the highest Mach without one: closed forms on a 2 × 2 grid (exact in
@@ -22,23 +23,34 @@ const GRID: &str = "# demo\nalpha_deg,mach,cl,cd\n0,2,0.0,1.0\n0,10,0.0,2.0\n-10
 #[test]
 fn interpolation_is_linear_and_clamped() {
     let t = AeroTable::from_csv_str("demo", GRID).expect("grid");
-    let close = |(a, b): (f64, f64), (c, d): (f64, f64)| (a - c).abs() < 1e-15 && (b - d).abs() < 1e-15;
+    let close =
+        |(a, b): (f64, f64), (c, d): (f64, f64)| (a - c).abs() < 1e-15 && (b - d).abs() < 1e-15;
     let a10 = (-10f64).to_radians();
     assert!(close(t.coefficients(0.0, Some(6.0)), (0.0, 1.5)));
     assert!(close(t.coefficients(0.0, Some(4.0)), (0.0, 1.25)));
     assert!(close(t.coefficients(a10, Some(6.0)), (0.3, 1.35)));
     // The centre of the cell is the mean of its four corners.
-    assert!(close(t.coefficients(a10 / 2.0, Some(6.0)), ((0.0 + 0.0 + 0.2 + 0.4) / 4.0, (1.0 + 2.0 + 0.9 + 1.8) / 4.0)));
+    assert!(close(
+        t.coefficients(a10 / 2.0, Some(6.0)),
+        ((0.0 + 0.0 + 0.2 + 0.4) / 4.0, (1.0 + 2.0 + 0.9 + 1.8) / 4.0)
+    ));
     // Outside: held at the end values, in Mach and in α.
     assert!(close(t.coefficients(0.0, Some(0.5)), (0.0, 1.0)));
     assert!(close(t.coefficients(0.0, Some(40.0)), (0.0, 2.0)));
-    assert!(close(t.coefficients((-30f64).to_radians(), Some(2.0)), (0.2, 0.9)));
+    assert!(close(
+        t.coefficients((-30f64).to_radians(), Some(2.0)),
+        (0.2, 0.9)
+    ));
     assert!(close(t.coefficients(0.5, Some(10.0)), (0.0, 2.0)));
     // No Mach number: the hypersonic end.
     assert_eq!(t.coefficients(0.0, None), t.coefficients(0.0, Some(10.0)));
     // Rows in any order give the same table.
-    let shuffled = "mach,cd,alpha_deg,cl\n10,1.8,-10,0.4\n2,1.0,0,0.0\n10,2.0,0,0.0\n2,0.9,-10,0.2\n";
-    assert_eq!(AeroTable::from_csv_str("demo", shuffled).expect("shuffled"), t);
+    let shuffled =
+        "mach,cd,alpha_deg,cl\n10,1.8,-10,0.4\n2,1.0,0,0.0\n10,2.0,0,0.0\n2,0.9,-10,0.2\n";
+    assert_eq!(
+        AeroTable::from_csv_str("demo", shuffled).expect("shuffled"),
+        t
+    );
     // Without an α column: one α, C_L and C_D against Mach only.
     let m = AeroTable::from_csv_str("m", "mach,cl,cd\n2,0.3,1.4\n5,0.35,1.6\n").expect("1-D");
     assert!(close(m.coefficients(0.7, Some(3.5)), (0.325, 1.5)));
@@ -49,7 +61,9 @@ fn interpolation_is_linear_and_clamped() {
 fn cp_max(mach: f64) -> f64 {
     let g = 1.4f64;
     let m2 = mach * mach;
-    let pitot = ((g + 1.0).powi(2) * m2 / (4.0 * g * m2 - 2.0 * (g - 1.0))).powf(g / (g - 1.0)) * (1.0 - g + 2.0 * g * m2) / (g + 1.0);
+    let pitot = ((g + 1.0).powi(2) * m2 / (4.0 * g * m2 - 2.0 * (g - 1.0))).powf(g / (g - 1.0))
+        * (1.0 - g + 2.0 * g * m2)
+        / (g + 1.0);
     (pitot - 1.0) / (0.5 * g * m2)
 }
 
@@ -92,8 +106,14 @@ fn sphere_cone_matches_newtonian_closed_form() {
 #[test]
 fn dynamics_use_the_mach_number() {
     let table = builtin_aero_table("sphere-cone-70").expect("built in");
-    let command = Command { alpha_rad: (-12f64).to_radians(), ..Command::default() };
-    for (planet_name, atmosphere_name, altitude_m, speed_m_s) in [("mars", "mars-gram-mean", 40e3, 1500.0), ("neptune", "neptune-gram-mean", 300e3, 20e3)] {
+    let command = Command {
+        alpha_rad: (-12f64).to_radians(),
+        ..Command::default()
+    };
+    for (planet_name, atmosphere_name, altitude_m, speed_m_s) in [
+        ("mars", "mars-gram-mean", 40e3, 1500.0),
+        ("neptune", "neptune-gram-mean", 300e3, 20e3),
+    ] {
         let planet = preset(planet_name).expect("preset");
         let atm = builtin_table(atmosphere_name).expect("table");
         let s = atm.sample(altitude_m);
@@ -102,16 +122,45 @@ fn dynamics_use_the_mach_number() {
             (gas.specific_heat_ratio * gas.gas_constant_j_kg_k * s.temperature_k.expect("T")).sqrt()
         });
         let mach = speed_m_s / a;
-        let vehicle = |aerodynamics| Vehicle { mass_kg: 600.0, area_m2: 5.5, aerodynamics, nose_radius_m: 1.0, isp_s: 0.0 };
+        let vehicle = |aerodynamics| Vehicle {
+            mass_kg: 600.0,
+            area_m2: 5.5,
+            aerodynamics,
+            nose_radius_m: 1.0,
+            isp_s: 0.0,
+        };
         let models = Models::fidelity(5).expect("fidelity 5");
-        let with_table = Dynamics::new(&planet, Atmosphere::Table(atm.clone()), 1.0, &vehicle(Aerodynamics::Table(table.clone())), planet.heating, models);
+        let with_table = Dynamics::new(
+            &planet,
+            Atmosphere::Table(atm.clone()),
+            1.0,
+            &vehicle(Aerodynamics::Table(table.clone())),
+            planet.heating,
+            models,
+        );
         let (cl, cd) = table.coefficients(command.alpha_rad, Some(mach));
-        let constant = Dynamics::new(&planet, Atmosphere::Table(atm.clone()), 1.0, &vehicle(Aerodynamics::Constant { cl, cd }), planet.heating, models);
+        let constant = Dynamics::new(
+            &planet,
+            Atmosphere::Table(atm.clone()),
+            1.0,
+            &vehicle(Aerodynamics::Constant { cl, cd }),
+            planet.heating,
+            models,
+        );
         let x = with_table.canonical_state(altitude_m, 0.0, 0.1, speed_m_s, 0.3, -0.1);
-        let (f1, f2) = (with_table.forces(&x, &command), constant.forces(&x, &command));
-        println!("{planet_name}: Mach {mach:.3} (dynamics {:.3}), C_L {cl:.4}, C_D {cd:.4}", with_table.mach(altitude_m, speed_m_s).unwrap_or(f64::NAN));
+        let (f1, f2) = (
+            with_table.forces(&x, &command),
+            constant.forces(&x, &command),
+        );
+        println!(
+            "{planet_name}: Mach {mach:.3} (dynamics {:.3}), C_L {cl:.4}, C_D {cd:.4}",
+            with_table.mach(altitude_m, speed_m_s).unwrap_or(f64::NAN)
+        );
         assert_eq!(f1, f2, "{planet_name}");
-        assert!((with_table.mach(altitude_m, speed_m_s).unwrap_or(f64::NAN) - mach).abs() <= 1e-12 * mach);
+        assert!(
+            (with_table.mach(altitude_m, speed_m_s).unwrap_or(f64::NAN) - mach).abs()
+                <= 1e-12 * mach
+        );
         assert!(mach > 1.0);
     }
 }
@@ -127,31 +176,64 @@ fn mars_mission(vehicle: &str, simulation: &str) -> Result<Mission, MissionError
 /// at Viking's trim α = −11°) and exits; bad uses fail clearly.
 #[test]
 fn missions_with_aero_tables() {
-    let m = mars_mission("aero_table = \"sphere-cone-70\"", "fidelity = 3").unwrap_or_else(|e| panic!("{e}"));
+    let m = mars_mission("aero_table = \"sphere-cone-70\"", "fidelity = 3")
+        .unwrap_or_else(|e| panic!("{e}"));
     let tr = acaps_core::simulate::simulate(&m).expect("flies");
-    println!("Mars 2007 with sphere-cone-70 at α −11°: {:?}, min altitude {:.1} km", tr.summary.termination, tr.summary.min_altitude_m / 1e3);
-    assert!(tr.summary.min_altitude_m.is_finite() && tr.samples.iter().all(|s| s.speed_m_s.is_finite()));
+    println!(
+        "Mars 2007 with sphere-cone-70 at α −11°: {:?}, min altitude {:.1} km",
+        tr.summary.termination,
+        tr.summary.min_altitude_m / 1e3
+    );
+    assert!(
+        tr.summary.min_altitude_m.is_finite() && tr.samples.iter().all(|s| s.speed_m_s.is_finite())
+    );
     let problems = |vehicle: &str, sim: &str| match mars_mission(vehicle, sim) {
         Err(MissionError::Invalid { problems, .. }) => problems,
         other => panic!("expected problems, got {other:?}"),
     };
     let ps = problems("aero_table = \"sphere-cone-70\"\ncl = 0.3", "fidelity = 3");
-    assert!(ps.iter().any(|p| p.field == "vehicle.cl" && p.message.contains("either `aero_table` or constant")), "{ps:?}");
+    assert!(
+        ps.iter()
+            .any(|p| p.field == "vehicle.cl"
+                && p.message.contains("either `aero_table` or constant")),
+        "{ps:?}"
+    );
     let ps = problems("aero_table = \"no-such.csv\"", "fidelity = 3");
-    assert!(ps.iter().any(|p| p.field == "vehicle.aero_table" && p.message.contains("known: `sphere-cone-70`") && p.message.contains("file not found")), "{ps:?}");
+    assert!(
+        ps.iter().any(|p| p.field == "vehicle.aero_table"
+            && p.message.contains("known: `sphere-cone-70`")
+            && p.message.contains("file not found")),
+        "{ps:?}"
+    );
     let ps = problems("aero_table = \"sphere-cone-70\"", "fidelity = 1");
-    assert!(ps.iter().any(|p| p.field == "vehicle.aero_table" && p.message.contains("exponential atmosphere has no temperature")), "{ps:?}");
+    assert!(
+        ps.iter().any(|p| p.field == "vehicle.aero_table"
+            && p.message
+                .contains("exponential atmosphere has no temperature")),
+        "{ps:?}"
+    );
 }
 
 #[test]
 fn bad_aero_files_fail_clearly() {
-    let e = |text: &str| AeroTable::from_csv_str("bad", text).unwrap_err().to_string();
-    assert!(e("mach,cl,cdrag\n2,0,1\n").contains("unknown column `cdrag`; allowed columns are mach, alpha_deg, cl, cd"));
+    let e = |text: &str| {
+        AeroTable::from_csv_str("bad", text)
+            .unwrap_err()
+            .to_string()
+    };
+    assert!(e("mach,cl,cdrag\n2,0,1\n")
+        .contains("unknown column `cdrag`; allowed columns are mach, alpha_deg, cl, cd"));
     assert!(e("mach,cl\n2,0\n3,0\n").contains("mach, cl and cd are required"));
     assert!(e("mach,cl,cd\n2,0,1\n").contains("at least 2 Mach numbers"));
     assert!(e("mach,cl,cd\n2,0,1\n3,0,-1\n").contains("line 3: cd must be > 0"));
-    assert!(e("mach,cl,cd\n2,0,1\n3,0,x\n").contains("line 3, column cd: `x` is not a finite number"));
-    assert!(e("mach,alpha_deg,cl,cd\n2,0,0,1\n3,0,0,1\n2,5,0,1\n").contains("missing mach 3, alpha_deg 5"));
+    assert!(
+        e("mach,cl,cd\n2,0,1\n3,0,x\n").contains("line 3, column cd: `x` is not a finite number")
+    );
+    assert!(e("mach,alpha_deg,cl,cd\n2,0,0,1\n3,0,0,1\n2,5,0,1\n")
+        .contains("missing mach 3, alpha_deg 5"));
     assert!(e("mach,cl,cd\n2,0,1\n2,0,1\n3,0,1\n").contains("line 3: a second point at mach 2"));
-    assert!(AeroTable::from_csv_file(Path::new("no/such.csv")).unwrap_err().to_string().contains("cannot read"));
+    assert!(AeroTable::from_csv_file(Path::new("no/such.csv"))
+        .unwrap_err()
+        .to_string()
+        .contains("cannot read"));
 }

@@ -20,14 +20,86 @@ fn rel(a: f64, b: f64) -> f64 {
 /// C is a documented stand-in, checked separately).
 #[allow(clippy::type_complexity)]
 const CITED: [(&str, f64, f64, f64, Option<f64>, f64, Option<f64>, f64); 8] = [
-    ("venus", 6051.8, 324_858.592, 4.458e-6, Some(-1.93e-6), -2.9924e-7, Some(1.896e-4), 150.0),
-    ("earth", 6378.137, 398_600.4418, 1.08263e-3, Some(-2.532e-6), 7.292115e-5, Some(1.7623e-4), 140.0),
-    ("mars", 3396.19, 42_828.37, 1.96045e-3, Some(3.15e-5), 7.088218e-5, Some(1.898e-4), 125.0),
-    ("titan", 2575.0, 8_978.1356, 3.1808e-5, Some(-1.880e-6), 4.5607e-6, Some(1.7407e-4), 1000.0),
-    ("uranus", 25_559.0, 5_793_939.0, 3.3433e-3, None, -1.01237e-4, Some(6.645e-5), 1000.0),
-    ("neptune", 24_764.0, 6_835_100.0, 3.411e-3, None, 1.08338e-4, Some(6.719e-5), 1000.0),
-    ("jupiter", 71_492.0, 126_686_534.0, 1.4736e-2, None, 1.75853e-4, None, 1000.0),
-    ("saturn", 60_268.0, 37_931_187.0, 1.6291e-2, None, 1.63785e-4, None, 1000.0),
+    (
+        "venus",
+        6051.8,
+        324_858.592,
+        4.458e-6,
+        Some(-1.93e-6),
+        -2.9924e-7,
+        Some(1.896e-4),
+        150.0,
+    ),
+    (
+        "earth",
+        6378.137,
+        398_600.441_8,
+        1.08263e-3,
+        Some(-2.532e-6),
+        7.292115e-5,
+        Some(1.7623e-4),
+        140.0,
+    ),
+    (
+        "mars",
+        3396.19,
+        42_828.37,
+        1.96045e-3,
+        Some(3.15e-5),
+        7.088218e-5,
+        Some(1.898e-4),
+        125.0,
+    ),
+    (
+        "titan",
+        2575.0,
+        8_978.135_6,
+        3.1808e-5,
+        Some(-1.880e-6),
+        4.5607e-6,
+        Some(1.7407e-4),
+        1000.0,
+    ),
+    (
+        "uranus",
+        25_559.0,
+        5_793_939.0,
+        3.3433e-3,
+        None,
+        -1.01237e-4,
+        Some(6.645e-5),
+        1000.0,
+    ),
+    (
+        "neptune",
+        24_764.0,
+        6_835_100.0,
+        3.411e-3,
+        None,
+        1.08338e-4,
+        Some(6.719e-5),
+        1000.0,
+    ),
+    (
+        "jupiter",
+        71_492.0,
+        126_686_534.0,
+        1.4736e-2,
+        None,
+        1.75853e-4,
+        None,
+        1000.0,
+    ),
+    (
+        "saturn",
+        60_268.0,
+        37_931_187.0,
+        1.6291e-2,
+        None,
+        1.63785e-4,
+        None,
+        1000.0,
+    ),
 ];
 
 /// Each preset's constants equal the cited values to the cited digits
@@ -40,18 +112,42 @@ fn preset_constants_match_cited_sources() {
     for (name, r_km, gm_km3, j2, j3, omega, c, interface_km) in CITED {
         let p = preset(name).unwrap_or_else(|| panic!("no preset {name}"));
         assert_eq!(p.name, name);
-        assert!(rel(p.radius_m, r_km * 1e3) < 1e-12, "{name} R {}", p.radius_m);
-        assert!(rel(p.mu_m3_s2, gm_km3 * 1e9) < 1e-12, "{name} GM {}", p.mu_m3_s2);
+        assert!(
+            rel(p.radius_m, r_km * 1e3) < 1e-12,
+            "{name} R {}",
+            p.radius_m
+        );
+        assert!(
+            rel(p.mu_m3_s2, gm_km3 * 1e9) < 1e-12,
+            "{name} GM {}",
+            p.mu_m3_s2
+        );
         assert!(rel(p.j2, j2) < 1e-12, "{name} J2 {}", p.j2);
         assert_eq!(p.j3, j3.unwrap_or(0.0), "{name} J3");
-        assert!(rel(p.rotation_rad_s, omega) < 1e-12, "{name} Ω {}", p.rotation_rad_s);
+        assert!(
+            rel(p.rotation_rad_s, omega) < 1e-12,
+            "{name} Ω {}",
+            p.rotation_rad_s
+        );
         match c {
-            Some(c) => assert!(rel(p.heating.coefficient, c) < 1e-12, "{name} C {}", p.heating.coefficient),
+            Some(c) => assert!(
+                rel(p.heating.coefficient, c) < 1e-12,
+                "{name} C {}",
+                p.heating.coefficient
+            ),
             // Stand-in documented in presets.rs: the Uranus H₂–He value.
             None => assert_eq!(p.heating.coefficient, 6.645e-5, "{name} C stand-in"),
         }
-        assert_eq!((p.heating.density_exponent, p.heating.velocity_exponent), (0.5, 3.0), "{name}: Sutton–Graves N, M");
-        assert_eq!(p.interface_altitude_m, interface_km * 1e3, "{name} interface");
+        assert_eq!(
+            (p.heating.density_exponent, p.heating.velocity_exponent),
+            (0.5, 3.0),
+            "{name}: Sutton–Graves N, M"
+        );
+        assert_eq!(
+            p.interface_altitude_m,
+            interface_km * 1e3,
+            "{name} interface"
+        );
     }
 }
 
@@ -78,7 +174,10 @@ fn presets_agree_with_fact_sheet_gravity_and_day() {
         let g_model = p.mu_m3_s2 / (p.radius_m * p.radius_m);
         assert!(rel(g_model, g) < 5e-3, "{name}: GM/R² = {g_model} vs {g}");
         let period = 2.0 * std::f64::consts::PI / p.rotation_rad_s / 3600.0;
-        assert!(rel(period, period_h) < 5e-4, "{name}: period {period} h vs {period_h}");
+        assert!(
+            rel(period, period_h) < 5e-4,
+            "{name}: period {period} h vs {period_h}"
+        );
     }
 }
 
@@ -89,11 +188,21 @@ fn presets_carry_default_atmospheres() {
     for name in PRESET_NAMES {
         let p = preset(name).unwrap_or_else(|| panic!("{name}"));
         let e = p.exponential_atmosphere;
-        assert!(e.density_kg_m3 > 0.0 && e.scale_height_m > 0.0, "{name}: {e:?}");
+        assert!(
+            e.density_kg_m3 > 0.0 && e.scale_height_m > 0.0,
+            "{name}: {e:?}"
+        );
         if *name == "saturn" {
-            assert_eq!(p.default_table, "", "Saturn has no published table in the issue");
+            assert_eq!(
+                p.default_table, "",
+                "Saturn has no published table in the issue"
+            );
         } else {
-            assert!(BUILTIN_TABLES.contains(&p.default_table), "{name}: {}", p.default_table);
+            assert!(
+                BUILTIN_TABLES.contains(&p.default_table),
+                "{name}: {}",
+                p.default_table
+            );
             let t = builtin_table(p.default_table).unwrap_or_else(|| panic!("{name}"));
             // The table covers the interface or continues above it with its top scale height.
             assert!(t.density(p.interface_altitude_m) > 0.0);
@@ -122,9 +231,14 @@ fn gas_constants_reproduce_tabulated_speed_of_sound() {
         ("jupiter", "jupiter-galileo-asi", 1000.0, 0.02),
         ("uranus", "uranus-gram-mean", 450.0, 0.02),
     ] {
-        let gas = preset(name).and_then(|p| p.gas).unwrap_or_else(|| panic!("{name}"));
+        let gas = preset(name)
+            .and_then(|p| p.gas)
+            .unwrap_or_else(|| panic!("{name}"));
         let t = builtin_table(table).unwrap_or_else(|| panic!("{table}"));
-        let (temps, sounds) = (t.temperatures_k().unwrap_or(&[]), t.speeds_of_sound_m_s().unwrap_or(&[]));
+        let (temps, sounds) = (
+            t.temperatures_k().unwrap_or(&[]),
+            t.speeds_of_sound_m_s().unwrap_or(&[]),
+        );
         assert_eq!((temps.len(), sounds.len()), (t.len(), t.len()));
         let worst = t
             .altitudes_m()
@@ -169,23 +283,45 @@ fn every_shipped_mission_flies() {
             s.max_heat_rate_w_cm2,
             s.heat_load_j_cm2
         );
-        for v in [s.min_altitude_m, s.max_g_load, s.max_heat_rate_w_cm2, s.heat_load_j_cm2, s.final_state.speed_m_s] {
+        for v in [
+            s.min_altitude_m,
+            s.max_g_load,
+            s.max_heat_rate_w_cm2,
+            s.heat_load_j_cm2,
+            s.final_state.speed_m_s,
+        ] {
             assert!(v.is_finite(), "{name}: {s:?}");
         }
-        assert!(s.min_altitude_m < m.entry.altitude_m && s.max_g_load > 0.0 && s.max_heat_rate_w_cm2 > 0.0, "{name}");
+        assert!(
+            s.min_altitude_m < m.entry.altitude_m
+                && s.max_g_load > 0.0
+                && s.max_heat_rate_w_cm2 > 0.0,
+            "{name}"
+        );
         assert!(!tr.samples.is_empty());
         for sample in &tr.samples {
-            assert!(sample.altitude_m.is_finite() && sample.speed_m_s.is_finite() && sample.density_kg_m3.is_finite(), "{name}: {sample:?}");
+            assert!(
+                sample.altitude_m.is_finite()
+                    && sample.speed_m_s.is_finite()
+                    && sample.density_kg_m3.is_finite(),
+                "{name}: {sample:?}"
+            );
         }
         assert!(
-            matches!(s.termination, Termination::AtmosphericExit | Termination::SurfaceImpact | Termination::TimeLimit),
+            matches!(
+                s.termination,
+                Termination::AtmosphericExit | Termination::SurfaceImpact | Termination::TimeLimit
+            ),
             "{name}: {:?}",
             s.termination
         );
         if name.contains("aerocapture") {
             assert_eq!(s.termination, Termination::AtmosphericExit, "{name}");
             let apoapsis = tr.orbit.and_then(|o| o.summary.apoapsis_altitude_m);
-            assert!(apoapsis.is_some_and(|a| a > 0.0), "{name}: captured orbit expected, {apoapsis:?}");
+            assert!(
+                apoapsis.is_some_and(|a| a > 0.0),
+                "{name}: captured orbit expected, {apoapsis:?}"
+            );
         }
     }
 }
@@ -194,8 +330,13 @@ fn every_shipped_mission_flies() {
 #[test]
 fn saturn_without_table_is_a_clear_error() {
     let text = "name = \"s\"\n[planet]\npreset = \"saturn\"\n[vehicle]\nmass_kg = 300\narea_m2 = 1.2\ncl = 0\ncd = 1\nnose_radius_m = 0.3\n[entry]\naltitude_m = 1e6\nlatitude_deg = 0\nlongitude_deg = 0\nspeed_m_s = 3e4\nflight_path_angle_deg = -10\nheading_deg = 90\n";
-    let e = Mission::from_toml_str(text, "saturn.toml", Path::new(".")).expect_err("no table").to_string();
-    assert!(e.contains("atmosphere.table") && e.contains("use a table atmosphere"), "{e}");
+    let e = Mission::from_toml_str(text, "saturn.toml", Path::new("."))
+        .expect_err("no table")
+        .to_string();
+    assert!(
+        e.contains("atmosphere.table") && e.contains("use a table atmosphere"),
+        "{e}"
+    );
     let ok = text.replace("[entry]", "[simulation]\nfidelity = 2\n[entry]");
     assert!(Mission::from_toml_str(&ok, "saturn.toml", Path::new(".")).is_ok());
 }

@@ -9,8 +9,8 @@
 use std::path::{Path, PathBuf};
 
 use acaps_core::atmosphere::{
-    builtin_table, AltitudeUnit, AtmosphereError, ColumnSpec, GramDensity, ProfileFamily, Table, BUILTIN_TABLES,
-    DENSITY_FLOOR_KG_M3,
+    builtin_table, AltitudeUnit, AtmosphereError, ColumnSpec, GramDensity, ProfileFamily, Table,
+    BUILTIN_TABLES, DENSITY_FLOOR_KG_M3,
 };
 use acaps_core::mission::{Mission, MissionError};
 
@@ -27,7 +27,8 @@ fn shared_data() -> Option<PathBuf> {
         candidates.push(d.join("amat-atmdata"));
         candidates.push(d);
     }
-    candidates.push(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/amat-atmdata"));
+    candidates
+        .push(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/amat-atmdata"));
     let found = candidates.into_iter().find(|c| c.join("Venus").is_dir());
     if found.is_none() {
         println!("SKIPPED: shared GRAM data not found (../shared/data/amat-atmdata, or set ACAPS_SHARED_DATA)");
@@ -35,8 +36,20 @@ fn shared_data() -> Option<PathBuf> {
     found
 }
 
-fn spec(altitude_column: usize, unit: AltitudeUnit, density_column: usize, temperature_column: Option<usize>) -> ColumnSpec {
-    ColumnSpec { altitude_column, altitude_unit: unit, density_column, temperature_column, pressure_column: None, speed_of_sound_column: None }
+fn spec(
+    altitude_column: usize,
+    unit: AltitudeUnit,
+    density_column: usize,
+    temperature_column: Option<usize>,
+) -> ColumnSpec {
+    ColumnSpec {
+        altitude_column,
+        altitude_unit: unit,
+        density_column,
+        temperature_column,
+        pressure_column: None,
+        speed_of_sound_column: None,
+    }
 }
 
 // ------------------------------------------------------- shipped tables
@@ -58,12 +71,23 @@ fn shipped_tables_round_trip_through_both_importers() {
         let temps = t.temperatures_k().unwrap_or(&[]);
         for i in (0..t.len()).rev() {
             let temp = temps.get(i).copied().unwrap_or(1.0);
-            text.push_str(&format!("{}\t{}   {}\n", t.altitudes_m()[i] / 1e3, t.densities_kg_m3()[i], temp));
+            text.push_str(&format!(
+                "{}\t{}   {}\n",
+                t.altitudes_m()[i] / 1e3,
+                t.densities_kg_m3()[i],
+                temp
+            ));
         }
-        let c = Table::from_columns_str(name, &text, &spec(0, AltitudeUnit::Kilometers, 1, Some(2))).expect("columns");
+        let c =
+            Table::from_columns_str(name, &text, &spec(0, AltitudeUnit::Kilometers, 1, Some(2)))
+                .expect("columns");
         assert_eq!(c.len(), t.len());
         for i in 0..t.len() {
-            assert!((c.altitudes_m()[i] - t.altitudes_m()[i]).abs() <= 1e-15 * t.altitudes_m()[i].abs().max(1.0), "{name} row {i}");
+            assert!(
+                (c.altitudes_m()[i] - t.altitudes_m()[i]).abs()
+                    <= 1e-15 * t.altitudes_m()[i].abs().max(1.0),
+                "{name} row {i}"
+            );
             assert_eq!(c.densities_kg_m3()[i], t.densities_kg_m3()[i]);
         }
     }
@@ -96,10 +120,18 @@ fn shipped_tables_are_positive_and_continuous() {
         }
         // Above the top: the top shell's scale height, then the floor.
         let n = t.len();
-        let slope = (t.densities_kg_m3()[n - 1] / t.densities_kg_m3()[n - 2]).ln() / (h[n - 1] - h[n - 2]);
+        let slope =
+            (t.densities_kg_m3()[n - 1] / t.densities_kg_m3()[n - 2]).ln() / (h[n - 1] - h[n - 2]);
         let expected = t.densities_kg_m3()[n - 1] * (slope * 100e3).exp();
-        assert!(rel(t.density(top + 100e3), expected.max(DENSITY_FLOOR_KG_M3)) < 1e-12, "{name}");
-        assert_eq!(t.density(top + 1e9), DENSITY_FLOOR_KG_M3.min(t.densities_kg_m3()[n - 1]), "{name}: floor");
+        assert!(
+            rel(t.density(top + 100e3), expected.max(DENSITY_FLOOR_KG_M3)) < 1e-12,
+            "{name}"
+        );
+        assert_eq!(
+            t.density(top + 1e9),
+            DENSITY_FLOOR_KG_M3.min(t.densities_kg_m3()[n - 1]),
+            "{name}: floor"
+        );
     }
 }
 
@@ -138,20 +170,84 @@ fn whitespace_importer_reads_the_gram_files() {
     let Some(dir) = shared_data() else { return };
     // file, altitude column, unit, density column, temperature column, rows, shipped table
     let cases = [
-        ("Venus/venus-gram-avg.dat", 0, AltitudeUnit::Meters, 3, 1, 251, Some("venus-gram-mean")),
-        ("Titan/titan-gram-avg.dat", 0, AltitudeUnit::Meters, 3, 1, 416, Some("titan-gram-mean")),
-        ("Neptune/neptune-gram-avg.dat", 0, AltitudeUnit::Kilometers, 5, 7, 518, Some("neptune-gram-mean")),
-        ("Uranus/uranus-gram-avg.dat", 0, AltitudeUnit::Kilometers, 3, 1, 5201, Some("uranus-gram-mean")),
-        ("Jupiter/jupiter-galileo-asi.dat", 0, AltitudeUnit::Kilometers, 3, 1, 96, Some("jupiter-galileo-asi")),
-        ("Mars/mars-gram-avg.dat", 0, AltitudeUnit::Meters, 3, 1, 126, Some("mars-gram-mean")),
-        ("Earth/earth-gram-avg.dat", 0, AltitudeUnit::Meters, 3, 1, 71, None),
+        (
+            "Venus/venus-gram-avg.dat",
+            0,
+            AltitudeUnit::Meters,
+            3,
+            1,
+            251,
+            Some("venus-gram-mean"),
+        ),
+        (
+            "Titan/titan-gram-avg.dat",
+            0,
+            AltitudeUnit::Meters,
+            3,
+            1,
+            416,
+            Some("titan-gram-mean"),
+        ),
+        (
+            "Neptune/neptune-gram-avg.dat",
+            0,
+            AltitudeUnit::Kilometers,
+            5,
+            7,
+            518,
+            Some("neptune-gram-mean"),
+        ),
+        (
+            "Uranus/uranus-gram-avg.dat",
+            0,
+            AltitudeUnit::Kilometers,
+            3,
+            1,
+            5201,
+            Some("uranus-gram-mean"),
+        ),
+        (
+            "Jupiter/jupiter-galileo-asi.dat",
+            0,
+            AltitudeUnit::Kilometers,
+            3,
+            1,
+            96,
+            Some("jupiter-galileo-asi"),
+        ),
+        (
+            "Mars/mars-gram-avg.dat",
+            0,
+            AltitudeUnit::Meters,
+            3,
+            1,
+            126,
+            Some("mars-gram-mean"),
+        ),
+        (
+            "Earth/earth-gram-avg.dat",
+            0,
+            AltitudeUnit::Meters,
+            3,
+            1,
+            71,
+            None,
+        ),
     ];
     for (file, h, unit, rho, temp, rows, shipped) in cases {
         let path = dir.join(file);
-        let t = Table::from_columns_file(&path, &spec(h, unit, rho, Some(temp))).unwrap_or_else(|e| panic!("{file}: {e}"));
-        println!("{file}: {} rows, {} to {} m", t.len(), t.altitudes_m()[0], t.altitudes_m()[t.len() - 1]);
+        let t = Table::from_columns_file(&path, &spec(h, unit, rho, Some(temp)))
+            .unwrap_or_else(|e| panic!("{file}: {e}"));
+        println!(
+            "{file}: {} rows, {} to {} m",
+            t.len(),
+            t.altitudes_m()[0],
+            t.altitudes_m()[t.len() - 1]
+        );
         assert_eq!(t.len(), rows, "{file}");
-        let Some(shipped) = shipped.and_then(builtin_table) else { continue };
+        let Some(shipped) = shipped.and_then(builtin_table) else {
+            continue;
+        };
         let temps = shipped.temperatures_k().unwrap_or(&[]);
         let mut worst: f64 = 0.0;
         for (i, &z) in shipped.altitudes_m().iter().enumerate() {
@@ -161,7 +257,10 @@ fn whitespace_importer_reads_the_gram_files() {
                 assert!(rel(a, b) < 5e-4, "{file} T at {z} m: {a} vs {b}");
             }
         }
-        println!("  vs {}: worst density difference {worst:.1e}", shipped.name);
+        println!(
+            "  vs {}: worst density difference {worst:.1e}",
+            shipped.name
+        );
         assert!(worst < 5e-4, "{file}: {worst}");
     }
 }
@@ -179,31 +278,63 @@ fn gram_monte_carlo_files_load_as_profile_families() {
         ("Venus/LAT10N.txt", 200, 151, 0.0, 150.0),
         ("Titan/LAT00N.txt", 200, 201, 0.0, 2000.0),
     ] {
-        let f = ProfileFamily::from_gram_monte_carlo_file(&dir.join(file), "Var_X", AltitudeUnit::Kilometers)
-            .unwrap_or_else(|e| panic!("{file}: {e}"));
-        println!("{file}: {} profiles of {} rows", f.len(), f.altitudes_m(0).map_or(0, <[f64]>::len));
+        let f = ProfileFamily::from_gram_monte_carlo_file(
+            &dir.join(file),
+            "Var_X",
+            AltitudeUnit::Kilometers,
+        )
+        .unwrap_or_else(|e| panic!("{file}: {e}"));
+        println!(
+            "{file}: {} profiles of {} rows",
+            f.len(),
+            f.altitudes_m(0).map_or(0, <[f64]>::len)
+        );
         assert_eq!(f.len(), profiles, "{file}");
         for i in 0..f.len() {
             let h = f.altitudes_m(i).unwrap_or(&[]);
             assert_eq!(h.len(), rows, "{file} profile {i}");
-            assert_eq!((h[0], h[rows - 1]), (bottom_km * 1e3, top_km * 1e3), "{file} profile {i}");
+            assert_eq!(
+                (h[0], h[rows - 1]),
+                (bottom_km * 1e3, top_km * 1e3),
+                "{file} profile {i}"
+            );
             let (lo, mean, hi) = (
                 f.densities_kg_m3(i, GramDensity::Low).unwrap_or(&[]),
                 f.densities_kg_m3(i, GramDensity::Mean).unwrap_or(&[]),
                 f.densities_kg_m3(i, GramDensity::High).unwrap_or(&[]),
             );
-            assert!((0..rows).all(|k| lo[k] < mean[k] && mean[k] < hi[k]), "{file} profile {i}");
+            assert!(
+                (0..rows).all(|k| lo[k] < mean[k] && mean[k] < hi[k]),
+                "{file} profile {i}"
+            );
         }
         // Profiles differ (they are perturbed samples), means do not.
-        let total = |i| f.densities_kg_m3(i, GramDensity::Total).map(<[f64]>::to_vec);
+        let total = |i| {
+            f.densities_kg_m3(i, GramDensity::Total)
+                .map(<[f64]>::to_vec)
+        };
         assert_ne!(total(0), total(1), "{file}");
         let t = f.profile(199, GramDensity::Total).expect("profile 199");
         assert_eq!(t.len(), rows);
-        assert!(f.profile(200, GramDensity::Total).unwrap_err().to_string().contains("numbered 0 to 199"));
+        assert!(f
+            .profile(200, GramDensity::Total)
+            .unwrap_err()
+            .to_string()
+            .contains("numbered 0 to 199"));
     }
-    let venus = ProfileFamily::from_gram_monte_carlo_file(&dir.join("Venus/LAT10N.txt"), "Var_X", AltitudeUnit::Kilometers)
-        .expect("venus");
-    assert_eq!(venus.profile(0, GramDensity::Mean).expect("mean").density(0.0), 64.79);
+    let venus = ProfileFamily::from_gram_monte_carlo_file(
+        &dir.join("Venus/LAT10N.txt"),
+        "Var_X",
+        AltitudeUnit::Kilometers,
+    )
+    .expect("venus");
+    assert_eq!(
+        venus
+            .profile(0, GramDensity::Mean)
+            .expect("mean")
+            .density(0.0),
+        64.79
+    );
 }
 
 /// A mission file selects a GRAM Monte Carlo profile and a whitespace file
@@ -211,17 +342,27 @@ fn gram_monte_carlo_files_load_as_profile_families() {
 #[test]
 fn missions_use_imported_tables() {
     let Some(dir) = shared_data() else { return };
-    let base = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/venus-aerocapture.toml"))
-        .expect("venus mission");
+    let base = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/venus-aerocapture.toml"),
+    )
+    .expect("venus mission");
     let venus = dir.join("Venus");
-    let with = |table: &str| base.replace("preset = \"venus\"", &format!("preset = \"venus\"\n[atmosphere]\ntable = {table}"));
+    let with = |table: &str| {
+        base.replace(
+            "preset = \"venus\"",
+            &format!("preset = \"venus\"\n[atmosphere]\ntable = {table}"),
+        )
+    };
     let m = Mission::from_toml_str(
         &with(r#"{ file = "LAT10N.txt", format = "gram-monte-carlo", profile = 7, density = "DENSTOT" }"#),
         "mc.toml",
         &venus,
     )
     .unwrap_or_else(|e| panic!("{e}"));
-    assert!(m.table.as_ref().is_some_and(|t| t.name.ends_with("profile 7 DENSTOT") && t.len() == 151));
+    assert!(m
+        .table
+        .as_ref()
+        .is_some_and(|t| t.name.ends_with("profile 7 DENSTOT") && t.len() == 151));
     acaps_core::simulate::simulate(&m).expect("flies on profile 7");
     let m = Mission::from_toml_str(
         &with(r#"{ file = "venus-gram-avg.dat", altitude_column = 0, altitude_unit = "m", density_column = 3, temperature_column = 1, speed_of_sound_column = 4 }"#),
@@ -239,31 +380,79 @@ const GOOD: &str = "# H, m   T (K)   rho\n0 735.3 64.79\n10000 658.2 37.72\n2000
 #[test]
 fn column_importer_errors_name_the_problem() {
     let ok = spec(0, AltitudeUnit::Meters, 2, Some(1));
-    assert_eq!(Table::from_columns_str("t", GOOD, &ok).map(|t| t.len()), Ok(3));
+    assert_eq!(
+        Table::from_columns_str("t", GOOD, &ok).map(|t| t.len()),
+        Ok(3)
+    );
     // A column that does not exist.
-    let e = Table::from_columns_str("t", GOOD, &ColumnSpec { density_column: 5, ..ok }).unwrap_err();
-    assert!(matches!(&e, AtmosphereError::Column { field, value, .. } if field == "density_column" && value == "5"), "{e}");
-    assert!(e.to_string().contains("line 2 has 3 columns (0 to 2)"), "{e}");
+    let e = Table::from_columns_str(
+        "t",
+        GOOD,
+        &ColumnSpec {
+            density_column: 5,
+            ..ok
+        },
+    )
+    .unwrap_err();
+    assert!(
+        matches!(&e, AtmosphereError::Column { field, value, .. } if field == "density_column" && value == "5"),
+        "{e}"
+    );
+    assert!(
+        e.to_string().contains("line 2 has 3 columns (0 to 2)"),
+        "{e}"
+    );
     // Not a number.
-    let e = Table::from_columns_str("t", &GOOD.replace("658.2", "hot"), &ok).unwrap_err().to_string();
-    assert!(e.contains("line 3, column 1 (temperature_column): `hot` is not a number"), "{e}");
+    let e = Table::from_columns_str("t", &GOOD.replace("658.2", "hot"), &ok)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("line 3, column 1 (temperature_column): `hot` is not a number"),
+        "{e}"
+    );
     // Non-monotonic altitudes name the file line.
-    let e = Table::from_columns_str("t", &GOOD.replace("20000", "5000"), &ok).unwrap_err().to_string();
-    assert!(e.contains("line 4: altitude 5000 m does not increase (previous 10000 m)"), "{e}");
-    let e = Table::from_columns_str("t", "30 1\n20 2\n25 3\n", &spec(0, AltitudeUnit::Meters, 1, None)).unwrap_err().to_string();
-    assert!(e.contains("line 3 has 25 m, not below the line before"), "{e}");
-    let e = Table::from_columns_str("t", &GOOD.replace("10000", "0"), &ok).unwrap_err().to_string();
+    let e = Table::from_columns_str("t", &GOOD.replace("20000", "5000"), &ok)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("line 4: altitude 5000 m does not increase (previous 10000 m)"),
+        "{e}"
+    );
+    let e = Table::from_columns_str(
+        "t",
+        "30 1\n20 2\n25 3\n",
+        &spec(0, AltitudeUnit::Meters, 1, None),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("line 3 has 25 m, not below the line before"),
+        "{e}"
+    );
+    let e = Table::from_columns_str("t", &GOOD.replace("10000", "0"), &ok)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("line 3 has 0 m, equal"), "{e}");
     // Non-positive density.
-    let e = Table::from_columns_str("t", &GOOD.replace("37.72", "-1"), &ok).unwrap_err().to_string();
+    let e = Table::from_columns_str("t", &GOOD.replace("37.72", "-1"), &ok)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("line 3: density must be positive"), "{e}");
     // Only comments.
-    assert!(Table::from_columns_str("t", "# nothing\n\n", &ok).unwrap_err().to_string().contains("no data lines"));
+    assert!(Table::from_columns_str("t", "# nothing\n\n", &ok)
+        .unwrap_err()
+        .to_string()
+        .contains("no data lines"));
     // A file that is not there.
     let e = Table::from_columns_file(Path::new("no/such.dat"), &ok).unwrap_err();
     assert!(matches!(e, AtmosphereError::Io { .. }), "{e}");
     // Fortran exponents and a decreasing file are fine.
-    let t = Table::from_columns_str("t", "20 1.0D-3\n10 1.0D-2\n", &spec(0, AltitudeUnit::Kilometers, 1, None)).expect("D exponent");
+    let t = Table::from_columns_str(
+        "t",
+        "20 1.0D-3\n10 1.0D-2\n",
+        &spec(0, AltitudeUnit::Kilometers, 1, None),
+    )
+    .expect("D exponent");
     assert_eq!(t.altitudes_m(), &[10e3, 20e3]);
     assert_eq!(AltitudeUnit::parse("ft"), None);
 }
@@ -271,17 +460,39 @@ fn column_importer_errors_name_the_problem() {
 #[test]
 fn gram_monte_carlo_errors_name_the_problem() {
     let text = "# Var_X DENSLO DENSAV DENSHI DENSTOT\n0 1 2 3 2.5\n1 0.1 0.2 0.3 0.25\n";
-    let f = ProfileFamily::from_gram_monte_carlo_str("mc", text, "Var_X", AltitudeUnit::Kilometers).expect("ok");
+    let f = ProfileFamily::from_gram_monte_carlo_str("mc", text, "Var_X", AltitudeUnit::Kilometers)
+        .expect("ok");
     assert_eq!(f.len(), 1);
-    let e = ProfileFamily::from_gram_monte_carlo_str("mc", text, "Height", AltitudeUnit::Kilometers).unwrap_err().to_string();
-    assert!(e.contains("altitude_column = \"Height\": no such column; the header has Var_X DENSLO"), "{e}");
-    let e = ProfileFamily::from_gram_monte_carlo_str("mc", "0 1 2 3 4\n", "Var_X", AltitudeUnit::Kilometers).unwrap_err().to_string();
+    let e =
+        ProfileFamily::from_gram_monte_carlo_str("mc", text, "Height", AltitudeUnit::Kilometers)
+            .unwrap_err()
+            .to_string();
+    assert!(
+        e.contains("altitude_column = \"Height\": no such column; the header has Var_X DENSLO"),
+        "{e}"
+    );
+    let e = ProfileFamily::from_gram_monte_carlo_str(
+        "mc",
+        "0 1 2 3 4\n",
+        "Var_X",
+        AltitudeUnit::Kilometers,
+    )
+    .unwrap_err()
+    .to_string();
     assert!(e.contains("no `#` header line"), "{e}");
     // A one-row profile is not a table.
-    let e = ProfileFamily::from_gram_monte_carlo_str("mc", &format!("{text}0 1 2 3 2.5\n"), "Var_X", AltitudeUnit::Kilometers)
-        .unwrap_err()
-        .to_string();
-    assert!(e.contains("profile 1 (from line 4)") && e.contains("at least 2 shells"), "{e}");
+    let e = ProfileFamily::from_gram_monte_carlo_str(
+        "mc",
+        &format!("{text}0 1 2 3 2.5\n"),
+        "Var_X",
+        AltitudeUnit::Kilometers,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("profile 1 (from line 4)") && e.contains("at least 2 shells"),
+        "{e}"
+    );
 }
 
 /// Through a mission file: each bad table key is reported on its field
@@ -291,10 +502,15 @@ fn mission_table_keys_fail_clearly() {
     let dir = std::env::temp_dir().join(format!("acaps-importers-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     std::fs::write(dir.join("venus.dat"), GOOD).expect("write");
-    let base = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/venus-aerocapture.toml"))
-        .expect("venus mission");
+    let base = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/venus-aerocapture.toml"),
+    )
+    .expect("venus mission");
     let problems = |table: &str| {
-        let text = base.replace("preset = \"venus\"", &format!("preset = \"venus\"\n[atmosphere]\ntable = {table}"));
+        let text = base.replace(
+            "preset = \"venus\"",
+            &format!("preset = \"venus\"\n[atmosphere]\ntable = {table}"),
+        );
         match Mission::from_toml_str(&text, "bad.toml", &dir) {
             Ok(_) => Vec::new(),
             Err(MissionError::Invalid { problems, .. }) => problems,
@@ -303,22 +519,76 @@ fn mission_table_keys_fail_clearly() {
     };
     let expect = |table: &str, field: &str, phrase: &str| {
         let ps = problems(table);
-        assert!(ps.iter().any(|p| p.field == field && p.to_string().contains(phrase)), "{table}: {field} / {phrase}: {ps:?}");
+        assert!(
+            ps.iter()
+                .any(|p| p.field == field && p.to_string().contains(phrase)),
+            "{table}: {field} / {phrase}: {ps:?}"
+        );
     };
-    let cols = "file = \"venus.dat\", altitude_column = 0, altitude_unit = \"m\", density_column = 2";
+    let cols =
+        "file = \"venus.dat\", altitude_column = 0, altitude_unit = \"m\", density_column = 2";
     assert!(problems(&format!("{{ {cols} }}")).is_empty());
-    expect(&format!("{{ {} }}", cols.replace("density_column = 2", "density_column = 9")), "atmosphere.table.density_column", "= 9: line 2 has 3 columns");
-    expect(&format!("{{ {} }}", cols.replace("\"m\"", "\"furlong\"")), "atmosphere.table.altitude_unit", "\"furlong\": not an altitude unit; allowed: `m`, `km`");
-    expect(&format!("{{ {} }}", cols.replace("venus.dat", "missing.dat")), "atmosphere.table.file", "file not found");
-    expect(&format!("{{ {} }}", cols.replace("density_column = 2", "density_column = -1")), "atmosphere.table.density_column", "must be a column number ≥ 0");
-    expect("{ file = \"venus.dat\", altitude_column = 0, density_column = 2 }", "atmosphere.table.altitude_unit", "required");
-    expect("{ file = \"venus.dat\", format = \"excel\" }", "atmosphere.table.format", "unknown table format");
-    expect("{ file = \"venus.dat\", format = \"csv\", profile = 2 }", "atmosphere.table.profile", "not used by format = \"csv\"");
-    expect("{ altitude_column = 0 }", "atmosphere.table.file", "required");
-    expect("{ file = \"venus.dat\", colum = 0 }", "atmosphere.table.colum", "unknown key");
+    expect(
+        &format!(
+            "{{ {} }}",
+            cols.replace("density_column = 2", "density_column = 9")
+        ),
+        "atmosphere.table.density_column",
+        "= 9: line 2 has 3 columns",
+    );
+    expect(
+        &format!("{{ {} }}", cols.replace("\"m\"", "\"furlong\"")),
+        "atmosphere.table.altitude_unit",
+        "\"furlong\": not an altitude unit; allowed: `m`, `km`",
+    );
+    expect(
+        &format!("{{ {} }}", cols.replace("venus.dat", "missing.dat")),
+        "atmosphere.table.file",
+        "file not found",
+    );
+    expect(
+        &format!(
+            "{{ {} }}",
+            cols.replace("density_column = 2", "density_column = -1")
+        ),
+        "atmosphere.table.density_column",
+        "must be a column number ≥ 0",
+    );
+    expect(
+        "{ file = \"venus.dat\", altitude_column = 0, density_column = 2 }",
+        "atmosphere.table.altitude_unit",
+        "required",
+    );
+    expect(
+        "{ file = \"venus.dat\", format = \"excel\" }",
+        "atmosphere.table.format",
+        "unknown table format",
+    );
+    expect(
+        "{ file = \"venus.dat\", format = \"csv\", profile = 2 }",
+        "atmosphere.table.profile",
+        "not used by format = \"csv\"",
+    );
+    expect(
+        "{ altitude_column = 0 }",
+        "atmosphere.table.file",
+        "required",
+    );
+    expect(
+        "{ file = \"venus.dat\", colum = 0 }",
+        "atmosphere.table.colum",
+        "unknown key",
+    );
     std::fs::write(dir.join("bad.dat"), GOOD.replace("20000", "5000")).expect("write");
-    expect(&format!("{{ {} }}", cols.replace("venus.dat", "bad.dat")), "atmosphere.table.file", "line 4: altitude 5000 m does not increase");
+    expect(
+        &format!("{{ {} }}", cols.replace("venus.dat", "bad.dat")),
+        "atmosphere.table.file",
+        "line 4: altitude 5000 m does not increase",
+    );
     // One problem, not a cascade ("a table is required") after it.
-    assert_eq!(problems(&format!("{{ {} }}", cols.replace("venus.dat", "bad.dat"))).len(), 1);
+    assert_eq!(
+        problems(&format!("{{ {} }}", cols.replace("venus.dat", "bad.dat"))).len(),
+        1
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

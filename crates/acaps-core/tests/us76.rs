@@ -10,7 +10,10 @@ use acaps_core::atmosphere::{builtin_table, Atmosphere, Us76};
 /// Half a unit in the last digit of `printed` (a decimal literal as printed).
 fn half_ulp(printed: &str) -> f64 {
     let mantissa = printed.split(['e', 'E']).next().unwrap_or(printed);
-    let exponent: i32 = printed.split(['e', 'E']).nth(1).map_or(0, |e| e.parse().unwrap_or(0));
+    let exponent: i32 = printed
+        .split(['e', 'E'])
+        .nth(1)
+        .map_or(0, |e| e.parse().unwrap_or(0));
     let decimals = mantissa.split('.').nth(1).map_or(0, str::len) as i32;
     0.5 * 10f64.powi(exponent - decimals)
 }
@@ -18,8 +21,14 @@ fn half_ulp(printed: &str) -> f64 {
 fn check(what: &str, altitude_km: f64, got: f64, printed: &str) {
     let expected: f64 = printed.parse().unwrap_or(f64::NAN);
     let tol = half_ulp(printed) + 1e-12 * expected.abs();
-    println!("{what} at {altitude_km} km: {got:.6e} vs {printed} (error {:.2e}, allowed {tol:.1e})", got - expected);
-    assert!((got - expected).abs() <= tol, "{what} at {altitude_km} km: {got} vs {printed}");
+    println!(
+        "{what} at {altitude_km} km: {got:.6e} vs {printed} (error {:.2e}, allowed {tol:.1e})",
+        got - expected
+    );
+    assert!(
+        (got - expected).abs() <= tol,
+        "{what} at {altitude_km} km: {got} vs {printed}"
+    );
 }
 
 /// Density every 10 km from 0 to 80 km (the values the issue quotes from
@@ -69,12 +78,27 @@ fn temperature_pressure_speed_of_sound_match_the_standard() {
         let s = Us76.sample(km * 1e3);
         check("temperature K", km, s.temperature_k.unwrap_or(f64::NAN), t);
         check("pressure Pa", km, s.pressure_pa.unwrap_or(f64::NAN), p);
-        check("speed of sound m/s", km, s.speed_of_sound_m_s.unwrap_or(f64::NAN), a);
+        check(
+            "speed of sound m/s",
+            km,
+            s.speed_of_sound_m_s.unwrap_or(f64::NAN),
+            a,
+        );
     }
     // 86 km: the last geopotential point (T is kinetic: T_M × M/M₀ = 0.999579).
     let s = Us76.sample(85_999.999);
-    check("temperature K", 86.0, s.temperature_k.unwrap_or(f64::NAN), "186.87");
-    check("pressure Pa", 86.0, s.pressure_pa.unwrap_or(f64::NAN), "3.7338e-1");
+    check(
+        "temperature K",
+        86.0,
+        s.temperature_k.unwrap_or(f64::NAN),
+        "186.87",
+    );
+    check(
+        "pressure Pa",
+        86.0,
+        s.pressure_pa.unwrap_or(f64::NAN),
+        "3.7338e-1",
+    );
     check("density kg/m³", 86.0, s.density_kg_m3, "6.958e-6");
 }
 
@@ -94,9 +118,19 @@ fn upper_region_matches_the_standard() {
         (500.0, "999.24"),
         (1000.0, "1000.00"),
     ] {
-        check("temperature K", km, Us76.sample(km * 1e3).temperature_k.unwrap_or(f64::NAN), t);
+        check(
+            "temperature K",
+            km,
+            Us76.sample(km * 1e3).temperature_k.unwrap_or(f64::NAN),
+            t,
+        );
     }
-    for (km, rho) in [(100.0, "5.604e-7"), (150.0, "2.076e-9"), (300.0, "1.916e-11"), (1000.0, "3.561e-15")] {
+    for (km, rho) in [
+        (100.0, "5.604e-7"),
+        (150.0, "2.076e-9"),
+        (300.0, "1.916e-11"),
+        (1000.0, "3.561e-15"),
+    ] {
         check("density kg/m³", km, Us76.density(km * 1e3), rho);
     }
     // Continuity at 86 km: the equations below and the table above agree to

@@ -175,7 +175,12 @@ impl ProfileFamily {
         altitude_unit: AltitudeUnit,
     ) -> Result<Self, AtmosphereError> {
         let text = read(path)?;
-        Self::from_gram_monte_carlo_str(&path.display().to_string(), &text, altitude_column, altitude_unit)
+        Self::from_gram_monte_carlo_str(
+            &path.display().to_string(),
+            &text,
+            altitude_column,
+            altitude_unit,
+        )
     }
 
     /// Number of profiles.

@@ -104,7 +104,7 @@ fn earth() -> Planet {
     Planet {
         name: "earth".into(),
         radius_m: 6378.137e3,
-        mu_m3_s2: 398_600.4418e9,
+        mu_m3_s2: 398_600.441_8e9,
         rotation_rad_s: 7.292115e-5,
         j2: 1.08263e-3,
         j3: -2.532e-6,
@@ -151,7 +151,7 @@ fn titan() -> Planet {
     Planet {
         name: "titan".into(),
         radius_m: 2575.0e3,
-        mu_m3_s2: 8_978.1356e9,
+        mu_m3_s2: 8_978.135_6e9,
         rotation_rad_s: 4.5607e-6,
         j2: 3.1808e-5,
         j3: -1.880e-6,
