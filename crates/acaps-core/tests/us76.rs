@@ -175,4 +175,5 @@ fn builtin_table_matches_the_model() {
     assert!(worst_high < 1e-12, "{worst_high}");
     assert_eq!(t.lower_limit_m(), None);
     assert!(t.has_speed_of_sound());
+    assert_eq!(t.len(), 625, "the grid data/atmospheres/README.md documents");
 }
