@@ -4,6 +4,8 @@
 //! Errors go to stderr with a non-zero exit code.
 
 mod compare;
+mod corridor;
+mod gamma;
 mod output;
 mod simulate;
 
@@ -33,6 +35,12 @@ enum Command {
     /// differences (B − A) and the largest difference of every output
     /// variable over time.
     Compare(CompareArgs),
+    /// Entry corridor: upper and lower dynamics for lift up and lift down
+    /// under heat-rate, g-load and minimum-apoapsis limits.
+    Corridor(corridor::CorridorArgs),
+    /// Entry flight-path angles (lift up and lift down) whose apoapsis after
+    /// exit lies in a window.
+    Gamma(gamma::GammaArgs),
 }
 
 /// Options that override the mission file for quick studies.
@@ -113,6 +121,8 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Simulate(args) => simulate::run(&args),
         Command::Compare(args) => compare::run(&args),
+        Command::Corridor(args) => corridor::run(&args),
+        Command::Gamma(args) => gamma::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
