@@ -26,7 +26,7 @@ pub struct LimitArgs {
     #[arg(long, value_name = "DEG", allow_hyphen_values = true, default_value_t = CorridorLimits::default().tolerance_deg)]
     pub tolerance_deg: f64,
     /// Entry flight-path angles searched, degrees, as STEEP:SHALLOW.
-    #[arg(long, value_name = "STEEP:SHALLOW", default_value = "-30:-2", value_parser = parse_pair, allow_hyphen_values = true)]
+    #[arg(long, value_name = "STEEP:SHALLOW", default_value = "-80:-1", value_parser = parse_pair, allow_hyphen_values = true)]
     pub search_interval_deg: (f64, f64),
 }
 

@@ -192,7 +192,7 @@ fn bad_limits_are_rejected_naming_the_field() {
     for (l, field) in [
         (CorridorLimits { tolerance_deg: -0.001, ..d }, "tolerance_deg"),
         (CorridorLimits { tolerance_deg: 0.0, ..d }, "tolerance_deg"),
-        (CorridorLimits { tolerance_deg: 50.0, ..d }, "tolerance_deg"),
+        (CorridorLimits { tolerance_deg: 100.0, ..d }, "tolerance_deg"), // wider than the interval
         (CorridorLimits { search_interval_deg: [-2.0, -30.0], ..d }, "search_interval_deg"),
         (CorridorLimits { search_interval_deg: [-10.0, -10.0], ..d }, "search_interval_deg"),
         (CorridorLimits { search_interval_deg: [-95.0, -2.0], ..d }, "search_interval_deg"),

@@ -14,8 +14,10 @@ use crate::simulate::SimulationError;
 ///
 /// Units: W/cm², Earth g₀, m, degrees. The defaults are the ACAPS 1.1
 /// inputs of the Mars 2007 study (100 W/cm², 10 g, 125 km), a tolerance of
-/// 0.001° and a search interval [−30°, −2°] that brackets the corridor of
-/// aerocapture entries from interface altitudes of ~100–150 km.
+/// 0.001° and a search interval [−80°, −1°] that brackets the corridors of
+/// every shipped destination, from Mars's 125 km interface (≈ −10°) to
+/// Titan's 1000 km (≈ −37°); a wide interval costs only a few more
+/// bisection steps (log₂ of its width over the tolerance).
 ///
 /// ```
 /// use acaps_core::design::CorridorLimits;
@@ -59,7 +61,7 @@ impl Default for CorridorLimits {
 /// error at 125 km altitude, well below navigation accuracy.
 pub const DEFAULT_TOLERANCE_DEG: f64 = 1e-3;
 /// Default search interval [steep, shallow], deg.
-pub const DEFAULT_SEARCH_INTERVAL_DEG: [f64; 2] = [-30.0, -2.0];
+pub const DEFAULT_SEARCH_INTERVAL_DEG: [f64; 2] = [-80.0, -1.0];
 
 /// Smallest tolerance accepted, deg: below ~1e-9° the change of the entry
 /// state is at the level of the integrator's rtol and the miss functions

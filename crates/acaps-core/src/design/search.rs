@@ -20,14 +20,17 @@ use crate::design::limits::{Bank, DesignError};
 use crate::design::orbit::ConicType;
 use crate::guidance::ScheduledGuidance;
 use crate::mission::{GuidanceSpec, Mission};
-use crate::simulate::{simulate_with_options, SimulateOptions, Termination, Trajectory};
+use crate::simulate::{simulate_with_options, SimulateOptions, SimulationError, Termination, Trajectory, SINGULAR_POLE};
 
 /// What the searches need of one flown entry angle.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Probe {
     /// Entry flight-path angle, deg.
     pub gamma_deg: f64,
-    pub termination: Termination,
+    /// How the flight ended; `None` when it ended at a singularity of the
+    /// descent (falling vertically or coming to rest, MODEL.md §8) or below
+    /// the atmosphere table: it did not exit.
+    pub termination: Option<Termination>,
     /// Conic after exit (`None`: no exit).
     pub conic: Option<ConicType>,
     /// R/a after exit, R the planet's reference radius (> 0 elliptic, < 0
@@ -38,18 +41,35 @@ pub struct Probe {
     /// R/r_a: 1/(apoapsis radius) scaled by R (0 for an open orbit), the
     /// continuous form of the apoapsis through the parabolic boundary.
     pub inverse_apoapsis: Option<f64>,
+    /// Peaks of the flight (NaN when `termination` is `None`: the run
+    /// stopped with an error before its summary; such a probe has no exit,
+    /// so its peaks enter no margin and no report).
     pub max_heat_rate_w_cm2: f64,
     pub max_g_load: f64,
 }
 
 impl Probe {
+    /// A flight that stopped at a descent singularity or below the table.
+    fn stopped(gamma_deg: f64) -> Self {
+        Self {
+            gamma_deg,
+            termination: None,
+            conic: None,
+            inverse_sma: None,
+            apoapsis_altitude_m: None,
+            inverse_apoapsis: None,
+            max_heat_rate_w_cm2: f64::NAN,
+            max_g_load: f64::NAN,
+        }
+    }
+
     /// The exit orbit is closed (elliptic or circular).
     pub fn captured(&self) -> bool {
         matches!(self.conic, Some(ConicType::Elliptic | ConicType::Circular))
     }
     /// The run left the atmosphere.
     pub fn exited(&self) -> bool {
-        self.termination == Termination::AtmosphericExit && self.conic.is_some()
+        self.termination == Some(Termination::AtmosphericExit) && self.conic.is_some()
     }
 }
 
@@ -139,11 +159,17 @@ impl Flyer {
         let m = self.at(gamma_deg);
         let options = SimulateOptions { samples: false, periapsis_altitude_m: None };
         self.flown += 1;
-        let t = simulate_with_options(&m, &options).map_err(|source| DesignError::Simulation {
-            bank: self.bank,
-            flight_path_angle_deg: gamma_deg,
-            source,
-        })?;
+        let t = match simulate_with_options(&m, &options) {
+            Ok(t) => t,
+            // A steep pass that decelerates to a vertical fall (or to rest)
+            // or sinks below the table's range does not exit: a design
+            // search counts it as such rather than failing.
+            Err(SimulationError::Singular { what, .. }) if what != SINGULAR_POLE => {
+                return Ok(self.remember(i, Probe::stopped(gamma_deg)));
+            }
+            Err(SimulationError::BelowAtmosphere { .. }) => return Ok(self.remember(i, Probe::stopped(gamma_deg))),
+            Err(source) => return Err(DesignError::Simulation { bank: self.bank, flight_path_angle_deg: gamma_deg, source }),
+        };
         let s = &t.summary;
         let r = self.radius_m;
         let orbit = s.orbit.filter(|_| s.termination == Termination::AtmosphericExit);
@@ -153,7 +179,7 @@ impl Flyer {
         let inverse_apoapsis = orbit.map(|o| o.apoapsis_altitude_m.map_or(0.0, |h| r / (r + h)));
         let p = Probe {
             gamma_deg,
-            termination: s.termination,
+            termination: Some(s.termination),
             conic,
             inverse_sma,
             apoapsis_altitude_m,
@@ -161,8 +187,12 @@ impl Flyer {
             max_heat_rate_w_cm2: s.max_heat_rate_w_cm2,
             max_g_load: s.max_g_load,
         };
+        Ok(self.remember(i, p))
+    }
+
+    fn remember(&mut self, i: usize, p: Probe) -> Probe {
         self.probes.insert(i, p);
-        Ok(p)
+        p
     }
 
     /// The trajectory at `gamma_deg` with samples (for plots).
@@ -322,7 +352,7 @@ mod tests {
     fn probe(gamma_deg: f64, inverse_sma: f64) -> Probe {
         Probe {
             gamma_deg,
-            termination: Termination::AtmosphericExit,
+            termination: Some(Termination::AtmosphericExit),
             conic: Some(if inverse_sma > 0.0 { ConicType::Elliptic } else { ConicType::Hyperbolic }),
             inverse_sma: Some(inverse_sma),
             apoapsis_altitude_m: None,
@@ -336,7 +366,7 @@ mod tests {
     fn capture_miss_classes() {
         assert!(capture_miss(&probe(-10.0, 0.1)).steep);
         assert!(!capture_miss(&probe(-9.0, -0.1)).steep);
-        let no_exit = Probe { termination: Termination::SurfaceImpact, conic: None, inverse_sma: None, ..probe(-12.0, 0.1) };
+        let no_exit = Probe { termination: Some(Termination::SurfaceImpact), conic: None, inverse_sma: None, ..probe(-12.0, 0.1) };
         assert_eq!(capture_miss(&no_exit), Miss::class(true));
     }
 

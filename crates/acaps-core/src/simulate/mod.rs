@@ -575,10 +575,13 @@ fn periodic_command(system: &mut System<'_>, t: f64, x: &[f64; N], held: &Comman
     system.guidance.command(&GuidanceInput { time_s: t * system.time_s, state: &state, derived: Some(&derived) })
 }
 
+/// The `what` of [`SimulationError::Singular`] at a pole.
+pub const SINGULAR_POLE: &str = "at a pole";
+
 /// An error if `x` is at a singularity of the equations (MODEL.md §8).
 fn check_singular(dynamics: &Dynamics, t: f64, x: &[f64; N]) -> Result<(), SimulationError> {
     let what = if x[LAT].cos().abs() < SINGULAR {
-        "at a pole"
+        SINGULAR_POLE
     } else if x[GAMMA].cos().abs() < SINGULAR {
         "flight-path angle at ±90 deg (vertical flight)"
     } else if x[V].abs() < SINGULAR {
