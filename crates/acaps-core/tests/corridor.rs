@@ -225,3 +225,26 @@ fn an_interval_that_misses_the_boundary_is_an_error() {
         }
     }
 }
+
+/// Every shipped aerocapture mission has a corridor search that completes:
+/// steep lift-down passes that slow to a vertical fall (a singular state of
+/// the equations, MODEL.md §8) count as "no exit" instead of aborting the
+/// search (Venus, Titan and Earth used to fail here). Titan's capture
+/// corridor is checked against Way et al. (2003), 3.50° (their target
+/// corridor; the capture corridor is wider, so ≥ 3.5° and within 0.5°).
+#[test]
+fn every_shipped_aerocapture_mission_has_a_complete_corridor_search() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions");
+    let unlimited = CorridorLimits { max_heat_rate_w_cm2: f64::INFINITY, max_g_load: f64::INFINITY, ..CorridorLimits::default() };
+    for name in ["venus-aerocapture.toml", "titan-aerocapture.toml", "earth-lunar-return.toml", "mars2001.toml"] {
+        let m = Mission::from_file(root.join(name)).unwrap();
+        let c = corridor(&m, &unlimited).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let width = c.corridor.map(|w| w.width_deg);
+        println!("{name}: corridor width {width:?} deg, {} trajectories", c.trajectories_flown);
+        assert!(width.is_some_and(|w| w > 0.5), "{name}: {:?}", c.no_corridor);
+        if name.starts_with("titan") {
+            let w = width.unwrap();
+            assert!((3.5..4.0).contains(&w), "Titan corridor {w}");
+        }
+    }
+}
