@@ -1,4 +1,5 @@
-//! One Mars 2007 trajectory (the shipped mission) at several tolerances.
+//! One Mars 2007 trajectory (the shipped mission, at fidelity 5) at several
+//! tolerances, with and without output samples.
 //! `cargo bench -p acaps-benches --bench simulate`; figures go to
 //! docs/performance.md with machine, commit and command.
 
@@ -17,6 +18,7 @@ fn trajectory(c: &mut Criterion) {
     let mut group = c.benchmark_group("mars2007_trajectory");
     for rtol in [1e-6, 1e-8, 1e-10] {
         let mut m = mars2007();
+        m.set_fidelity(5).expect("degree 5");
         m.simulation.rtol = rtol;
         for (name, samples) in [("summary", false), ("samples_1s", true)] {
             let options = SimulateOptions { samples, ..SimulateOptions::default() };

@@ -68,7 +68,7 @@ fn kernel_cos(x: f64, y: f64) -> f64 {
 /// let (s, c) = acaps_core::math::sin_cos(0.5);
 /// assert_eq!((s, c), (0.5f64.sin(), 0.5f64.cos()));
 /// ```
-#[inline]
+#[inline(always)]
 pub fn sin_cos(x: f64) -> (f64, f64) {
     if x.is_nan() || x.abs() >= REDUCTION_LIMIT {
         return x.sin_cos(); // huge or non-finite
