@@ -92,9 +92,35 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     }
 }
 
+/// An angle in degrees wrapped to [0, 360) (−0 becomes +0; `rem_euclid`
+/// can round up to 360 for tiny negative inputs, which maps to 0).
+///
+/// ```
+/// use acaps_core::math::wrap_360_deg;
+/// assert_eq!(wrap_360_deg(-90.0), 270.0);
+/// assert_eq!(wrap_360_deg(725.0), 5.0);
+/// ```
+pub fn wrap_360_deg(deg: f64) -> f64 {
+    let w = deg.rem_euclid(360.0) + 0.0;
+    if w >= 360.0 {
+        0.0
+    } else {
+        w
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn wraps_angles_into_zero_to_360() {
+        assert_eq!(wrap_360_deg(-90.0), 270.0);
+        assert_eq!(wrap_360_deg(360.0), 0.0);
+        assert_eq!(wrap_360_deg(-1e-17), 0.0);
+        assert!(wrap_360_deg(-0.0).is_sign_positive());
+        assert_eq!(wrap_360_deg(725.0), 5.0);
+    }
 
     /// Distance in units in the last place.
     fn ulps(a: f64, b: f64) -> f64 {

@@ -308,7 +308,7 @@ pub fn sample_orbit(orbit: &OrbitAfterExit, mu: f64, radius_m: f64, rotation_rad
                 time_s: t,
                 altitude_m: rn - radius_m,
                 latitude_deg: (pf[2] / rn).asin().to_degrees(),
-                longitude_deg: pf[1].atan2(pf[0]).to_degrees().rem_euclid(360.0),
+                longitude_deg: crate::math::wrap_360_deg(pf[1].atan2(pf[0]).to_degrees()),
                 x_m: r[0],
                 y_m: r[1],
                 z_m: r[2],

@@ -18,7 +18,8 @@ use crate::vehicle::{Aerodynamics, Heating, Vehicle};
 use super::file::{AtmosphereFile, EntryFile, MissionFile, PlanetFile, TableSource, TableSpecFile, VehicleFile};
 use super::settings::{build_guidance, build_simulation};
 use super::suggest;
-use super::validate::{fmt_num, normalise_deg, Problems};
+use super::validate::{fmt_num, Problems};
+use crate::math::wrap_360_deg;
 use super::{EntryState, Mission};
 
 /// `value`, or report `field` as required and return a NaN placeholder.
@@ -616,7 +617,7 @@ fn build_entry(p: &mut Problems, file: Option<EntryFile>) -> EntryState {
         "entry azimuth, deg clockwise from north (90 = east)",
     );
     let heading_deg = if heading.is_finite() {
-        normalise_deg(heading)
+        wrap_360_deg(heading)
     } else {
         heading
     };

@@ -5,6 +5,7 @@
 use crate::atmosphere::Exponential;
 use crate::dynamics::{AtmosphereKind, Models};
 use crate::guidance::Command;
+use crate::math::wrap_360_deg;
 use crate::planet::Planet;
 use crate::vehicle::{Aerodynamics, Heating, Vehicle};
 
@@ -146,16 +147,6 @@ pub(crate) fn fmt_value(v: &toml::Value) -> String {
     }
 }
 
-/// Azimuth normalised to [0, 360) degrees.
-pub(crate) fn normalise_deg(a: f64) -> f64 {
-    let r = a.rem_euclid(360.0) + 0.0;
-    if r >= 360.0 {
-        0.0
-    } else {
-        r
-    }
-}
-
 /// `[planet]`.
 pub(crate) fn check_planet(p: &mut Problems, planet: &Planet) {
     p.positive("planet.radius_m", planet.radius_m, "m");
@@ -246,8 +237,8 @@ pub fn equivalent_over_pole(e: &EntryState) -> Option<EntryState> {
     }
     Some(EntryState {
         latitude_deg: phi.signum() * 180.0 - phi,
-        longitude_deg: normalise_deg(e.longitude_deg + 180.0),
-        heading_deg: normalise_deg(e.heading_deg + 180.0),
+        longitude_deg: wrap_360_deg(e.longitude_deg + 180.0),
+        heading_deg: wrap_360_deg(e.heading_deg + 180.0),
         ..*e
     })
 }
@@ -297,7 +288,7 @@ pub(crate) fn check_entry(p: &mut Problems, e: &EntryState) {
             fmt_num(a),
             format!(
                 "must be in [0, 360) deg (azimuth clockwise from north); the same direction is {}",
-                fmt_num(normalise_deg(a))
+                fmt_num(wrap_360_deg(a))
             ),
         );
     }

@@ -5,6 +5,7 @@ use std::io::Write;
 
 use crate::dynamics::{Dynamics, GAMMA, HEAT, LAT, LON, MASS, N, PSI, V};
 use crate::guidance::Command;
+use crate::math::wrap_360_deg;
 use crate::STANDARD_GRAVITY_M_S2;
 
 /// Defines [`Sample`] and [`COLUMNS`] from one list, so that the struct and
@@ -90,13 +91,6 @@ sample_columns! {
     specific_energy_j_kg,
 }
 
-/// Wraps an angle in degrees to [0, 360).
-pub(crate) fn wrap_deg(deg: f64) -> f64 {
-    let w = deg.rem_euclid(360.0);
-    // rem_euclid can return 360.0 for tiny negative inputs.
-    if w >= 360.0 { 0.0 } else { w }
-}
-
 /// Computes every post-flight variable at canonical time `t` and state `x`
 /// under `command` (MODEL.md §6). The forces come from
 /// [`Dynamics::forces`], the same function the right-hand side uses.
@@ -130,10 +124,10 @@ pub(crate) fn sample(dynamics: &Dynamics, t: f64, x: &[f64; N], command: &Comman
         time_s: t * s.time_s,
         altitude_m,
         latitude_deg: x[LAT].to_degrees(),
-        longitude_deg: wrap_deg(x[LON].to_degrees()),
+        longitude_deg: wrap_360_deg(x[LON].to_degrees()),
         speed_m_s,
         flight_path_angle_deg: x[GAMMA].to_degrees(),
-        heading_deg: wrap_deg(90.0 - x[PSI].to_degrees()),
+        heading_deg: wrap_360_deg(90.0 - x[PSI].to_degrees()),
         mass_kg,
         thrust_n: command.thrust_n,
         alpha_deg: command.alpha_rad.to_degrees(),
@@ -196,14 +190,6 @@ pub fn write_csv<W: Write>(mut w: W, samples: &[Sample]) -> std::io::Result<()> 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn wraps_angles_into_zero_to_360() {
-        assert_eq!(wrap_deg(-90.0), 270.0);
-        assert_eq!(wrap_deg(360.0), 0.0);
-        assert_eq!(wrap_deg(-1e-17), 0.0);
-        assert_eq!(wrap_deg(725.0), 5.0);
-    }
 
     #[test]
     fn mach_column_follows_density() {
