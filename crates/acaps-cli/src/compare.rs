@@ -43,7 +43,7 @@ pub fn run(args: &CompareArgs) -> Result<(), String> {
         other => return Err(format!("--fidelity takes exactly two degrees (A B), got {}", other.len())),
     };
     let overrides =
-        Overrides { fidelity: None, gamma_deg: args.gamma_deg, bank_deg: args.bank_deg, duration_s: args.duration_s };
+        Overrides { fidelity: None, run: args.run.clone() };
     let mission = load(&args.mission, &overrides)?;
     let options = CompareOptions { timing_runs: usize::from(args.timing_runs), ..CompareOptions::default() };
     let c = compare_fidelities(&mission, fa, fb, &options).map_err(|e| format!("--fidelity {fa} {fb}: {e}"))?;

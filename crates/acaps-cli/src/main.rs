@@ -50,6 +50,14 @@ pub struct Overrides {
     /// 5 J3; 1 is non-rotating).
     #[arg(long, value_name = "DEGREE")]
     pub fidelity: Option<u8>,
+    #[command(flatten)]
+    pub run: RunOverrides,
+}
+
+/// The overrides other than the fidelity (`acaps compare` takes two
+/// fidelities and applies these to both runs).
+#[derive(Debug, Clone, Default, Args)]
+pub struct RunOverrides {
     /// Entry flight-path angle, degrees (negative: descending).
     #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
     pub gamma_deg: Option<f64>,
@@ -81,8 +89,8 @@ pub struct SimulateArgs {
     pub json: bool,
 }
 
-/// `acaps compare`. `--fidelity` takes the two degrees A and B, so the
-/// other overrides are listed here rather than through [`Overrides`].
+/// `acaps compare`. `--fidelity` takes the two degrees A and B; the other
+/// overrides ([`RunOverrides`]) apply to both runs.
 #[derive(Debug, Args)]
 #[command(after_long_help = compare::JSON_HELP)]
 pub struct CompareArgs {
@@ -93,16 +101,9 @@ pub struct CompareArgs {
     /// are B − A.
     #[arg(long, value_name = "DEGREE", num_args = 2, required = true)]
     pub fidelity: Vec<u8>,
-    /// Entry flight-path angle, degrees (negative: descending), both runs.
-    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
-    pub gamma_deg: Option<f64>,
-    /// Constant bank angle, degrees (0 lift up, 180 lift down), both runs;
-    /// replaces the mission's guidance, keeping its angle of attack and thrust.
-    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
-    pub bank_deg: Option<f64>,
-    /// Time limit of both runs, s.
-    #[arg(long, value_name = "S")]
-    pub duration_s: Option<f64>,
+    /// Applied to both runs.
+    #[command(flatten)]
+    pub run: RunOverrides,
     /// Write both trajectories to FILE as one CSV: a leading `configuration`
     /// column (`a` or `b`), then every output variable (names carry units);
     /// the rows of A, then those of B. Written atomically.

@@ -39,13 +39,13 @@ pub fn load(path: &std::path::Path, o: &Overrides) -> Result<Mission, String> {
     if let Some(d) = o.fidelity {
         mission.set_fidelity(d).map_err(|e| format!("--fidelity: {e}"))?;
     }
-    if let Some(g) = o.gamma_deg {
+    if let Some(g) = o.run.gamma_deg {
         mission.entry.flight_path_angle_deg = g;
     }
-    if let Some(t) = o.duration_s {
+    if let Some(t) = o.run.duration_s {
         mission.simulation.duration_s = t;
     }
-    if let Some(b) = o.bank_deg {
+    if let Some(b) = o.run.bank_deg {
         let bank = b.to_radians();
         mission.guidance = match &mission.guidance {
             GuidanceSpec::Constant(c) => GuidanceSpec::Constant(acaps_core::guidance::Command { bank_rad: bank, ..*c }),
