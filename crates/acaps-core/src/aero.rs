@@ -12,6 +12,8 @@ use std::path::Path;
 
 use thiserror::Error;
 
+use crate::csv::NumericCsv;
+
 /// Names of the built-in aerodynamic tables (embedded from `data/aero/`).
 pub const BUILTIN_AERO_TABLES: &[&str] = &["sphere-cone-70"];
 
@@ -89,31 +91,9 @@ impl AeroTable {
             source_name: name.to_string(),
             message,
         };
-        let mut lines = text
-            .lines()
-            .enumerate()
-            .map(|(i, l)| (i + 1, l.trim()))
-            .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
-        let Some((header_line, header)) = lines.next() else {
-            return Err(err(
-                "no header line (expected e.g. `mach,cl,cd` or `mach,alpha_deg,cl,cd`)".into(),
-            ));
-        };
-        let columns: Vec<&str> = header.split(',').map(str::trim).collect();
-        for (j, c) in columns.iter().enumerate() {
-            if !ALLOWED.contains(c) {
-                return Err(err(format!(
-                    "line {header_line}: unknown column `{c}`; allowed columns are {}",
-                    ALLOWED.join(", ")
-                )));
-            }
-            if columns[..j].contains(c) {
-                return Err(err(format!(
-                    "line {header_line}: column `{c}` appears twice"
-                )));
-            }
-        }
-        let find = |c: &str| columns.iter().position(|x| *x == c);
+        let csv = NumericCsv::parse(text, ALLOWED, "mach,cl,cd` or `mach,alpha_deg,cl,cd", true).map_err(err)?;
+        let header_line = csv.header_line;
+        let find = |c: &str| csv.column(c);
         let (Some(jm), Some(jl), Some(jd)) = (find("mach"), find("cl"), find("cd")) else {
             return Err(err(format!(
                 "line {header_line}: the columns mach, cl and cd are required"
@@ -121,28 +101,8 @@ impl AeroTable {
         };
         let ja = find("alpha_deg");
         let mut points: Vec<(f64, f64, f64, f64, usize)> = Vec::new(); // (alpha, mach, cl, cd, line)
-        for (line_no, line) in lines {
-            let fields: Vec<&str> = line.split(',').map(str::trim).collect();
-            if fields.len() != columns.len() {
-                return Err(err(format!(
-                    "line {line_no}: expected {} values ({}), found {}",
-                    columns.len(),
-                    columns.join(","),
-                    fields.len()
-                )));
-            }
-            let mut values = Vec::with_capacity(fields.len());
-            for (j, f) in fields.iter().enumerate() {
-                match f.parse::<f64>() {
-                    Ok(v) if v.is_finite() => values.push(v),
-                    _ => {
-                        return Err(err(format!(
-                            "line {line_no}, column {}: `{f}` is not a finite number",
-                            columns[j]
-                        )))
-                    }
-                }
-            }
+        for (line_no, values) in &csv.rows {
+            let line_no = *line_no;
             let (mach, cl, cd) = (values[jm], values[jl], values[jd]);
             let alpha = ja.map_or(0.0, |j| values[j]);
             if mach < 0.0 {

@@ -22,6 +22,7 @@
 
 pub mod aero;
 pub mod atmosphere;
+mod csv;
 pub mod design;
 pub mod dynamics;
 pub mod guidance;

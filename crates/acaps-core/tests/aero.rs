@@ -226,9 +226,8 @@ fn bad_aero_files_fail_clearly() {
     assert!(e("mach,cl\n2,0\n3,0\n").contains("mach, cl and cd are required"));
     assert!(e("mach,cl,cd\n2,0,1\n").contains("at least 2 Mach numbers"));
     assert!(e("mach,cl,cd\n2,0,1\n3,0,-1\n").contains("line 3: cd must be > 0"));
-    assert!(
-        e("mach,cl,cd\n2,0,1\n3,0,x\n").contains("line 3, column cd: `x` is not a finite number")
-    );
+    assert!(e("mach,cl,cd\n2,0,1\n3,0,x\n").contains("row 2 (line 3), column cd: `x` is not a number"));
+    assert!(e("mach,cl,cd\n2,0,1\n3,0,inf\n").contains("row 2 (line 3), column cd: `inf` is not a finite number"));
     assert!(e("mach,alpha_deg,cl,cd\n2,0,0,1\n3,0,0,1\n2,5,0,1\n")
         .contains("missing mach 3, alpha_deg 5"));
     assert!(e("mach,cl,cd\n2,0,1\n2,0,1\n3,0,1\n").contains("line 3: a second point at mach 2"));

@@ -15,6 +15,7 @@
 //!   [`Table::lower_limit_m`], so the extrapolated values are never flown.
 
 use super::{AtmosphereError, AtmosphereSample};
+use crate::csv::NumericCsv;
 
 /// Names of the built-in tables (embedded from `data/atmospheres/`, except
 /// `us76`, which is the U.S. Standard Atmosphere 1976 model sampled on a
@@ -233,32 +234,11 @@ impl Table {
             source_name: name.to_string(),
             message,
         };
-        let mut lines = text
-            .lines()
-            .enumerate()
-            .map(|(i, l)| (i + 1, l.trim()))
-            .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
-
-        let Some((header_line, header)) = lines.next() else {
-            return Err(format(
-                "no header line (expected e.g. `altitude_km,density_kg_m3`)".into(),
-            ));
-        };
-        let columns: Vec<&str> = header.split(',').map(str::trim).collect();
-        for (j, c) in columns.iter().enumerate() {
-            if !ALLOWED_COLUMNS.contains(c) {
-                return Err(format(format!(
-                    "line {header_line}: unknown column `{c}`; allowed columns are {}",
-                    ALLOWED_COLUMNS.join(", ")
-                )));
-            }
-            if columns[..j].contains(c) {
-                return Err(format(format!(
-                    "line {header_line}: column `{c}` appears twice"
-                )));
-            }
-        }
-        let find = |c: &str| columns.iter().position(|x| *x == c);
+        // Non-finite values parse here; `Table::new` rejects them with the
+        // column-specific message.
+        let csv = NumericCsv::parse(text, ALLOWED_COLUMNS, "altitude_km,density_kg_m3", false).map_err(format)?;
+        let header_line = csv.header_line;
+        let find = |c: &str| csv.column(c);
         let (altitude_col, altitude_scale) = match (find("altitude_km"), find("altitude_m")) {
             (Some(_), Some(_)) => {
                 return Err(format(format!(
@@ -278,29 +258,7 @@ impl Table {
                 "line {header_line}: missing density column density_kg_m3"
             )));
         };
-
-        let mut data: Vec<Vec<f64>> = vec![Vec::new(); columns.len()];
-        for (row, (line_no, line)) in lines.enumerate() {
-            let row = row + 1;
-            let fields: Vec<&str> = line.split(',').map(str::trim).collect();
-            if fields.len() != columns.len() {
-                return Err(format(format!(
-                    "row {row} (line {line_no}): expected {} values ({}), found {}",
-                    columns.len(),
-                    columns.join(","),
-                    fields.len()
-                )));
-            }
-            for (j, field) in fields.iter().enumerate() {
-                let value: f64 = field.parse().map_err(|_| {
-                    format(format!(
-                        "row {row} (line {line_no}), column {}: `{field}` is not a number",
-                        columns[j]
-                    ))
-                })?;
-                data[j].push(value);
-            }
-        }
+        let mut data: Vec<Vec<f64>> = (0..csv.columns.len()).map(|j| csv.values(j)).collect();
         let altitudes_m: Vec<f64> = data[altitude_col]
             .iter()
             .map(|h| h * altitude_scale)
