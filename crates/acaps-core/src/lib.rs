@@ -20,11 +20,14 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+pub mod aero;
 pub mod atmosphere;
+mod csv;
 pub mod design;
 pub mod dynamics;
 pub mod guidance;
 pub mod integrator;
+pub mod math;
 pub mod mission;
 pub mod planet;
 pub mod simulate;
