@@ -8,7 +8,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 MISSIONS = ROOT / "missions"
 ACAPS_BIN = os.environ.get("ACAPS_BIN", str(ROOT / "target" / "debug" / "acaps"))
-SHIPPED = ["mars2007.toml", "mars2001.toml"]
+SHIPPED = sorted(p.name for p in MISSIONS.glob("*.toml"))
 
 
 def run_cli(*args):

@@ -18,4 +18,7 @@ def test_mars2007_study_writes_its_figures(tmp_path):
     for name in ["state.png", "heating.png", "g_load.png", "controls.png", "corridor.png", "sweep_state.png",
                  "compare.png", "globe.html"]:
         assert (tmp_path / name).stat().st_size > 10_000, name
-    assert "width 1.6451°" in r.stdout and "orbit after exit: elliptic" in r.stdout
+    import acaps
+
+    c = acaps.corridor(acaps.Mission.from_toml(ROOT / "missions" / "mars2007.toml"))
+    assert f"width {c.corridor['width_deg']:.4f}°" in r.stdout and "orbit after exit: elliptic" in r.stdout

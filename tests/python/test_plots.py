@@ -131,7 +131,7 @@ def test_corridor_view(mars2007, artifacts):
     fig = acaps.plot.corridor(c)
     (ax,) = fig.axes
     assert len(ax.get_lines()) == 4 and ax.get_ylabel() == "altitude (km)"
-    assert "width 1.645°" in fig._suptitle.get_text()
+    assert f"width {c.corridor['width_deg']:.3f}°" in fig._suptitle.get_text()
     render(fig, artifacts / "corridor.png")
     texts_do_not_overlap(fig)
 

@@ -506,21 +506,24 @@ impl PyGamma {
     }
 }
 
+/// The limits of a search: each argument given, or the core's default
+/// (those of `acaps corridor` / `acaps gamma`).
 fn limits_from(
-    max_heat_rate_w_cm2: f64,
-    max_g_load: f64,
-    min_apoapsis_altitude_m: f64,
+    max_heat_rate_w_cm2: Option<f64>,
+    max_g_load: Option<f64>,
+    min_apoapsis_altitude_m: Option<f64>,
     target_apoapsis_altitude_m: Option<f64>,
-    tolerance_deg: f64,
-    search_interval_deg: (f64, f64),
+    tolerance_deg: Option<f64>,
+    search_interval_deg: Option<(f64, f64)>,
 ) -> CorridorLimits {
+    let d = CorridorLimits::default();
     CorridorLimits {
-        max_heat_rate_w_cm2,
-        max_g_load,
-        min_apoapsis_altitude_m,
+        max_heat_rate_w_cm2: max_heat_rate_w_cm2.unwrap_or(d.max_heat_rate_w_cm2),
+        max_g_load: max_g_load.unwrap_or(d.max_g_load),
+        min_apoapsis_altitude_m: min_apoapsis_altitude_m.unwrap_or(d.min_apoapsis_altitude_m),
         target_apoapsis_altitude_m,
-        tolerance_deg,
-        search_interval_deg: [search_interval_deg.0, search_interval_deg.1],
+        tolerance_deg: tolerance_deg.unwrap_or(d.tolerance_deg),
+        search_interval_deg: search_interval_deg.map_or(d.search_interval_deg, |(a, b)| [a, b]),
     }
 }
 
@@ -533,24 +536,26 @@ fn limits_from(
 /// `min_apoapsis_altitude_m` m within `max_heat_rate_w_cm2` W/cm² and
 /// `max_g_load` g₀; `math.inf`: no limit), each to `tolerance_deg`, searched
 /// in `search_interval_deg` (steep, shallow) deg; the corridor [lift-up
-/// lower, lift-down upper] and its width. With
+/// lower, lift-down upper] and its width. An argument left at None takes
+/// the core's default, as `acaps corridor` does (100 W/cm², 10 g₀, 125 km,
+/// 0.001°, and the default search interval; `result.limits` shows them). With
 /// `target_apoapsis_altitude_m`, also the lift-up and lift-down angles that
 /// reach it. Returns an `acaps.Corridor`; the GIL is released meanwhile.
 ///
 /// Raises `acaps.DesignError` for bad limits or a bound outside the search
 /// interval, `acaps.SimulationError` if a flight fails.
 #[pyfunction]
-#[pyo3(signature = (mission, *, max_heat_rate_w_cm2=100.0, max_g_load=10.0, min_apoapsis_altitude_m=125e3, target_apoapsis_altitude_m=None, tolerance_deg=1e-3, search_interval_deg=(-30.0, -2.0)))]
+#[pyo3(signature = (mission, *, max_heat_rate_w_cm2=None, max_g_load=None, min_apoapsis_altitude_m=None, target_apoapsis_altitude_m=None, tolerance_deg=None, search_interval_deg=None))]
 #[allow(clippy::too_many_arguments)] // the keyword arguments of the Python function
 pub fn corridor(
     py: Python<'_>,
     mission: &Bound<'_, PyMission>,
-    max_heat_rate_w_cm2: f64,
-    max_g_load: f64,
-    min_apoapsis_altitude_m: f64,
+    max_heat_rate_w_cm2: Option<f64>,
+    max_g_load: Option<f64>,
+    min_apoapsis_altitude_m: Option<f64>,
     target_apoapsis_altitude_m: Option<f64>,
-    tolerance_deg: f64,
-    search_interval_deg: (f64, f64),
+    tolerance_deg: Option<f64>,
+    search_interval_deg: Option<(f64, f64)>,
 ) -> PyResult<PyCorridor> {
     let limits = limits_from(
         max_heat_rate_w_cm2,
@@ -576,28 +581,21 @@ pub fn corridor(
 /// `apoapsis_window_m` = (min, max) m (MODEL.md §9, `acaps gamma`), for
 /// full lift up and full lift down, under the heat-rate and g-load limits,
 /// to `tolerance_deg`, searched in `search_interval_deg` (steep, shallow)
-/// deg. When the window cannot be hit (the apoapsis jumps across it), the
+/// deg (None: the core's defaults, as `acaps gamma`). When the window cannot be hit (the apoapsis jumps across it), the
 /// result gives the closest bracketing angles and their apoapsides, as
 /// ACAPS did. Returns an `acaps.Gamma`; the GIL is released meanwhile.
 #[pyfunction]
-#[pyo3(signature = (mission, apoapsis_window_m, *, max_heat_rate_w_cm2=100.0, max_g_load=10.0, tolerance_deg=1e-3, search_interval_deg=(-30.0, -2.0)))]
+#[pyo3(signature = (mission, apoapsis_window_m, *, max_heat_rate_w_cm2=None, max_g_load=None, tolerance_deg=None, search_interval_deg=None))]
 pub fn gamma(
     py: Python<'_>,
     mission: &Bound<'_, PyMission>,
     apoapsis_window_m: (f64, f64),
-    max_heat_rate_w_cm2: f64,
-    max_g_load: f64,
-    tolerance_deg: f64,
-    search_interval_deg: (f64, f64),
+    max_heat_rate_w_cm2: Option<f64>,
+    max_g_load: Option<f64>,
+    tolerance_deg: Option<f64>,
+    search_interval_deg: Option<(f64, f64)>,
 ) -> PyResult<PyGamma> {
-    let limits = limits_from(
-        max_heat_rate_w_cm2,
-        max_g_load,
-        CorridorLimits::default().min_apoapsis_altitude_m,
-        None,
-        tolerance_deg,
-        search_interval_deg,
-    );
+    let limits = limits_from(max_heat_rate_w_cm2, max_g_load, None, None, tolerance_deg, search_interval_deg);
     let window = ApoapsisWindow {
         min_m: apoapsis_window_m.0,
         max_m: apoapsis_window_m.1,

@@ -293,20 +293,20 @@ def compare(
 def corridor(
     mission: Mission,
     *,
-    max_heat_rate_w_cm2: float = 100.0,
-    max_g_load: float = 10.0,
-    min_apoapsis_altitude_m: float = 125e3,
+    max_heat_rate_w_cm2: Optional[float] = None,  # None: the CLI's default (100 W/cm²)
+    max_g_load: Optional[float] = None,  # 10 g₀
+    min_apoapsis_altitude_m: Optional[float] = None,  # 125 km
     target_apoapsis_altitude_m: Optional[float] = None,
-    tolerance_deg: float = 1e-3,
-    search_interval_deg: Tuple[float, float] = (-30.0, -2.0),
+    tolerance_deg: Optional[float] = None,  # 0.001°
+    search_interval_deg: Optional[Tuple[float, float]] = None,  # the core's default interval
 ) -> Corridor: ...
 def gamma(
     mission: Mission,
     apoapsis_window_m: Tuple[float, float],
     *,
-    max_heat_rate_w_cm2: float = 100.0,
-    max_g_load: float = 10.0,
-    tolerance_deg: float = 1e-3,
-    search_interval_deg: Tuple[float, float] = (-30.0, -2.0),
+    max_heat_rate_w_cm2: Optional[float] = None,
+    max_g_load: Optional[float] = None,
+    tolerance_deg: Optional[float] = None,
+    search_interval_deg: Optional[Tuple[float, float]] = None,
 ) -> Gamma: ...
 def _mission_from_state(text: str, source_name: str, base_dir: _Path, source: Optional[_Path]) -> Mission: ...
