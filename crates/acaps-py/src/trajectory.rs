@@ -5,7 +5,7 @@
 use std::sync::Arc;
 
 use acaps_core::simulate::{column_names, write_csv, Trajectory as CoreTrajectory, COLUMNS};
-use numpy::PyArray1;
+use numpy::{PyArray1, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyDict, PyList};
@@ -90,9 +90,12 @@ impl PyTrajectory {
                 self.inner.samples.iter().map(get).collect()
             };
             let a = PyArray1::from_vec(py, values);
-            let kwargs = PyDict::new(py);
-            kwargs.set_item("write", false)?;
-            a.call_method("setflags", (), Some(&kwargs))?;
+            // Read-only: the trajectory is immutable and the array is shared
+            // by every access. (A fresh array has no other borrow.)
+            let writer = a
+                .try_readwrite()
+                .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(format!("internal error, please report: {e}")))?;
+            drop(writer.make_nonwriteable());
             Ok(a.unbind())
         })?;
         Ok(array.bind(py).clone())
