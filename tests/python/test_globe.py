@@ -170,3 +170,18 @@ def test_headless_chromium_draws_the_globe(traj2007, tmp_path, artifacts):
     assert planet.mean() > 0.15, f"planet covers {planet.mean():.1%} of the centre"
     colours = len(np.unique((centre.reshape(-1, 3) * 255).astype(np.uint8), axis=0))
     assert colours > 200, colours
+
+
+def test_a_flight_without_exit_and_another_planet(mars2007):
+    impact = acaps.simulate(mars2007.replace(entry={"flight_path_angle_deg": -14.0}))
+    fig = acaps.globe(impact, frames=5)
+    assert not [t for t in fig.data if (t.name or "").startswith("orbit")]
+    assert list(by_name(fig, "entry · min. altitude").text)[3].startswith("surface impact")
+    from _helpers import MISSIONS
+
+    venus = acaps.simulate(acaps.Mission.from_toml(MISSIONS / "venus-aerocapture.toml"))
+    fig = acaps.globe(venus, animate=False)
+    (surface,) = traces(fig, "surface")
+    assert surface.name == "venus"
+    np.testing.assert_allclose(np.sqrt(np.asarray(surface.x) ** 2 + np.asarray(surface.y) ** 2
+                                       + np.asarray(surface.z) ** 2), venus.mission.planet["radius_m"] / 1e3)

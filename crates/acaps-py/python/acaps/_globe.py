@@ -16,9 +16,23 @@ __all__ = ["globe", "subsolar_point"]
 #: Colours of successive trajectories (plotly's qualitative "Plotly" set).
 _COLOURS = ["#636EFA", "#00CC96", "#AB63FA", "#FFA15A", "#19D3F3", "#FF6692", "#B6E880", "#FF97FF", "#FECB52"]
 
-#: Surface colours from night (0) to full day (1): a dark and a lit
-#: butterscotch, a plain Mars-like tint (no surface map is shipped).
-_SURFACE = [[0.0, "#1b1410"], [0.15, "#3a2618"], [0.5, "#9c5a33"], [1.0, "#e8a36a"]]
+#: Plain day tints of the preset planets (no surface maps are shipped);
+#: any other planet is grey.
+_TINTS = {"mars": "#e8a36a", "venus": "#e8d9a8", "earth": "#6f9fd8", "titan": "#d9a04a", "jupiter": "#d8c3a0",
+          "saturn": "#e3d2a0", "uranus": "#a6e0e6", "neptune": "#5b7fe0"}
+
+
+def _surface_scale(planet: str) -> list:
+    """Colour scale from night (0, near black) through twilight to full day
+    (1, the planet's tint)."""
+    hex_ = _TINTS.get(planet.lower(), "#b0b0b0")
+    rgb = np.array([int(hex_[i:i + 2], 16) for i in (1, 3, 5)], dtype=float)
+
+    def mix(k):
+        r, g, b = (0.08 * 255 * (1 - k) + rgb * k).astype(int)
+        return f"rgb({r},{g},{b})"
+
+    return [[0.0, mix(0.0)], [0.15, mix(0.12)], [0.5, mix(0.62)], [1.0, mix(1.0)]]
 
 
 def subsolar_point(entry_longitude_deg: float, local_mean_solar_time_h: float,
@@ -134,7 +148,7 @@ def globe(trajectories, *, exaggeration: float = 1.0, orbit: bool = True, animat
     # A soft terminator: twilight over ~6° of zenith angle either side.
     light = np.clip(0.5 + cos_zenith / (2 * math.sin(math.radians(6.0))), 0.0, 1.0) * 0.35 + np.clip(cos_zenith, 0.0, 1.0) * 0.65
     data.append(go.Surface(
-        x=xs, y=ys, z=zs, surfacecolor=light, cmin=0.0, cmax=1.0, colorscale=_SURFACE, showscale=False,
+        x=xs, y=ys, z=zs, surfacecolor=light, cmin=0.0, cmax=1.0, colorscale=_surface_scale(first.planet["name"]), showscale=False,
         lighting=dict(ambient=1.0, diffuse=0.0, specular=0.0, roughness=1.0, fresnel=0.0),
         hoverinfo="skip", name=first.planet["name"], showlegend=False,
     ))
