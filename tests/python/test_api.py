@@ -333,3 +333,16 @@ def test_type_stubs_and_marker_ship_with_the_package():
     for name in acaps.__all__:
         if name not in ("globe", "plot", "__version__"):
             assert f"class {name}" in stub or f"def {name}(" in stub, name
+
+
+def test_optional_dependencies_are_named_when_missing(traj2007, monkeypatch):
+    monkeypatch.setitem(sys.modules, "plotly", None)
+    monkeypatch.setitem(sys.modules, "plotly.graph_objects", None)
+    with pytest.raises(ImportError, match=r"acaps.globe needs plotly \(pip install 'acaps\[plot\]'\)"):
+        acaps.globe(traj2007)
+    monkeypatch.delitem(sys.modules, "acaps.plot", raising=False)
+    monkeypatch.delattr(acaps, "plot", raising=False)  # set by an earlier import
+    monkeypatch.setitem(sys.modules, "matplotlib", None)
+    monkeypatch.setitem(sys.modules, "matplotlib.pyplot", None)
+    with pytest.raises(ImportError, match=r"acaps.plot needs matplotlib"):
+        acaps.plot

@@ -76,7 +76,10 @@ def __getattr__(name):
     if name == "plot":
         import importlib
 
-        return importlib.import_module(".plot", __name__)
+        try:
+            return importlib.import_module(".plot", __name__)
+        except ImportError as e:
+            raise ImportError(f"acaps.plot needs matplotlib (pip install 'acaps[plot]'): {e}") from e
     raise AttributeError(f"module 'acaps' has no attribute {name!r}")
 
 

@@ -116,7 +116,10 @@ def globe(trajectories, *, exaggeration: float = 1.0, orbit: bool = True, animat
     Rotate and zoom with the mouse. ``fig.write_html(path)`` writes a
     self-contained page (plotly.js inlined, no network needed).
     """
-    import plotly.graph_objects as go
+    try:
+        import plotly.graph_objects as go
+    except ImportError as e:
+        raise ImportError(f"acaps.globe needs plotly (pip install 'acaps[plot]'): {e}") from e
 
     items = _trajectories(trajectories)
     if not (exaggeration > 0 and math.isfinite(exaggeration)):
