@@ -250,3 +250,26 @@ fn reaching_zero_speed_is_a_clear_error() {
     assert!(matches!(err, SimulationError::Singular { .. }), "{err}");
     assert!(err.to_string().contains("speed relative to the planet is zero"), "{err}");
 }
+
+/// Steps end just past the shell crossings of the atmosphere table, so the
+/// kinks of the log-linear density (MODEL.md §4) sit at step ends: at
+/// rtol 1e-8 on Mars 2007 (fidelity 5) fewer than 5 % of the steps are
+/// rejected (a third were when steps straddled the kinks), and the apoapsis
+/// after exit is within 50 m of an rtol 1e-12 reference (210 m before; it
+/// is the most error-sensitive output: a 3.6 Mm apoapsis from a 4.2 km/s exit).
+#[test]
+fn steps_end_at_table_shell_crossings() {
+    let mut m = mars2007();
+    m.set_fidelity(5).unwrap();
+    m.simulation.rtol = 1e-8;
+    let loose = simulate(&m).unwrap().summary;
+    m.simulation.rtol = 1e-12;
+    let tight = simulate(&m).unwrap().summary;
+    let st = loose.stats;
+    println!("rtol 1e-8: {} accepted, {} rejected, {} RHS", st.steps_accepted, st.steps_rejected, st.rhs_evaluations);
+    assert!(st.steps_rejected * 20 < st.steps_accepted, "{st:?}");
+    let apo = |s: &acaps_core::simulate::Summary| s.orbit.unwrap().apoapsis_altitude_m.unwrap();
+    let err = (apo(&loose) - apo(&tight)).abs();
+    println!("apoapsis error at rtol 1e-8: {err:.2} m");
+    assert!(err < 50.0, "{err} m");
+}

@@ -368,9 +368,13 @@ impl<'a> Flight<'a> {
         let (t, x, dx) = (self.integ.t(), self.integ.x(), self.integ.dx());
         let (r, rdot) = (x[R], dx[R]);
         let h = self.integ.step_size().abs();
-        // Next boundary in the direction of motion.
-        let i = self.kinks.partition_point(|&k| k <= r);
-        let boundary = if rdot > 0.0 { self.kinks.get(i)? } else { self.kinks.get(i.checked_sub(1)?)? };
+        // Next boundary strictly ahead in the direction of motion (a step
+        // that starts on a boundary looks for the following one).
+        let boundary = if rdot > 0.0 {
+            self.kinks.get(self.kinks.partition_point(|&k| k <= r))?
+        } else {
+            self.kinks.get(self.kinks.partition_point(|&k| k < r).checked_sub(1)?)?
+        };
         let dt = (boundary - r) / rdot;
         (dt > 0.0 && dt < h).then_some(t + dt * KINK_OVERSHOOT)
     }
