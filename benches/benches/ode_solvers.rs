@@ -1,0 +1,339 @@
+//! acaps' Dormand–Prince 5(4) against the `ode_solvers` crate's `Dopri5` (a
+//! port of Hairer's DOPRI5) on the *same* right-hand side: the Mars 2007
+//! aerocapture (shipped mission, fidelity 5, lift up), canonical 8-state,
+//! `Dynamics::rhs_with` behind one counting wrapper that both integrators
+//! call, atol = rtol on every component (as acaps does).
+//!
+//! `ode_solvers` has no event location, so both integrators fly the fixed
+//! interval [0, t_exit], t_exit being acaps' atmospheric-exit time at
+//! rtol 1e-12, and are compared by the state there: the altitude, the
+//! osculating apoapsis altitude (two-body, from the inertial state) and the
+//! largest canonical component error, against a reference integration of
+//! the same interval at rtol 1e-12 (acaps' integrator; the table prints how
+//! far ode_solvers' own 1e-12 run is from it). Neither run gets acaps'
+//! table-shell step stops (`simulate` has them): this compares integrators,
+//! nothing else. The full `simulate_with_options(.., samples: false)` run
+//! (events, extremes, orbit; its own accuracy from its exit summary against
+//! its own 1e-12 run) is quoted beside them.
+//!
+//! ```sh
+//! cargo bench -p acaps-benches --bench ode_solvers              # criterion
+//! cargo bench -p acaps-benches --bench ode_solvers -- --report  # the table
+//! cargo bench -p acaps-benches --bench ode_solvers -- --json    # for benches/peers.py
+//! ```
+
+use std::cell::Cell;
+use std::hint::black_box;
+use std::path::Path;
+use std::time::Instant;
+
+use acaps_core::dynamics::{Controls, Dynamics, N, R};
+use acaps_core::guidance::Command;
+use acaps_core::integrator::{Dopri5, OdeSystem, Options};
+use acaps_core::mission::Mission;
+use acaps_core::simulate::{self, simulate_with_options, SimulateOptions, Summary};
+use criterion::Criterion;
+use ode_solvers::{OutputType, SVector, System};
+
+/// Tolerances of the comparison (the issue's 1e-6, 1e-8, 1e-10, and more
+/// for the work-precision curve).
+const RTOLS: [f64; 6] = [1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10];
+/// Tolerance of the reference runs.
+const RTOL_REF: f64 = 1e-12;
+/// Wall time spent per timed case in the report (repeats until spent, at
+/// least `MIN_REPEATS`); the median is reported.
+const TIME_PER_CASE_S: f64 = 0.3;
+const MIN_REPEATS: usize = 21;
+
+type State = SVector<f64, N>;
+
+/// The Mars 2007 mission of ACAPS 1.1 at fidelity 5, lift up (its file's
+/// guidance), at tolerance `rtol`.
+fn mars2007(rtol: f64) -> Mission {
+    let mut m = Mission::from_file(Path::new(env!("CARGO_MANIFEST_DIR")).join("../missions/mars2007.toml"))
+        .expect("shipped mission");
+    m.simulation.models = acaps_core::dynamics::Models::fidelity(5).expect("degree 5");
+    m.simulation.fidelity = Some(5);
+    m.simulation.rtol = rtol;
+    m
+}
+
+/// The acaps right-hand side with an evaluation counter: the one function
+/// both integrators see.
+struct Rhs<'a> {
+    dynamics: &'a Dynamics,
+    controls: Controls,
+    evaluations: Cell<usize>,
+}
+
+impl<'a> Rhs<'a> {
+    fn new(dynamics: &'a Dynamics) -> Self {
+        // Lift up, no thrust: the mission's constant command.
+        Self { dynamics, controls: Controls::new(Command::default()), evaluations: Cell::new(0) }
+    }
+    #[inline]
+    fn eval(&self, x: &[f64; N], dx: &mut [f64; N]) {
+        self.evaluations.set(self.evaluations.get() + 1);
+        self.dynamics.rhs_with(x, &self.controls, dx);
+    }
+}
+
+impl OdeSystem<N> for Rhs<'_> {
+    #[inline]
+    fn rhs(&mut self, _t: f64, x: &[f64; N], dx: &mut [f64; N]) {
+        self.eval(x, dx);
+    }
+}
+
+impl System<f64, State> for &Rhs<'_> {
+    #[inline]
+    fn system(&self, _t: f64, y: &State, dy: &mut State) {
+        let x: &[f64; N] = y.as_slice().try_into().expect("8-state");
+        let dx: &mut [f64; N] = dy.as_mut_slice().try_into().expect("8-state");
+        self.eval(x, dx);
+    }
+}
+
+/// What one integration of [0, t_end] did.
+#[derive(Debug, Clone, Copy)]
+struct Run {
+    x: [f64; N],
+    rhs_evaluations: usize,
+    accepted: usize,
+    rejected: usize,
+}
+
+/// The fixed-interval problem: dynamics, entry state, end time.
+struct Problem {
+    dynamics: Dynamics,
+    x0: [f64; N],
+    t_end: f64,
+}
+
+impl Problem {
+    fn new() -> Self {
+        let mission = mars2007(RTOL_REF);
+        let dynamics = simulate::dynamics(&mission).expect("dynamics");
+        let e = &mission.entry;
+        let x0 = dynamics.canonical_state(
+            e.altitude_m,
+            e.longitude_deg.to_radians(),
+            e.latitude_deg.to_radians(),
+            e.speed_m_s,
+            // acaps' heading is the azimuth; the core's ψ = 90° − azimuth.
+            (90.0 - e.heading_deg).to_radians(),
+            e.flight_path_angle_deg.to_radians(),
+        );
+        let exit = simulate_with_options(&mission, &SimulateOptions { samples: false, ..Default::default() })
+            .expect("reference flight");
+        let t_end = exit.summary.final_state.time_s / dynamics.scales().time_s;
+        Self { dynamics, x0, t_end }
+    }
+
+    /// acaps' integrator, driven step by step to t_end.
+    fn acaps(&self, rtol: f64) -> Run {
+        let mut rhs = Rhs::new(&self.dynamics);
+        let mut options = Options::uniform(rtol, rtol);
+        options.max_steps = 1_000_000;
+        let mut integ = Dopri5::new(&mut rhs, 0.0, self.x0, self.t_end, options).expect("start");
+        while integ.t() != self.t_end {
+            integ.step(&mut rhs, self.t_end).expect("step");
+        }
+        let s = integ.stats();
+        Run {
+            x: *integ.x(),
+            rhs_evaluations: rhs.evaluations.get(),
+            accepted: s.steps_accepted,
+            rejected: s.steps_rejected,
+        }
+    }
+
+    /// ode_solvers' Dopri5 on [0, t_end], default controller (safety 0.9,
+    /// β 0.04, factors 0.2/10, as acaps), sparse output (one stored state
+    /// per accepted step: its cheapest mode that yields the final state).
+    fn ode_solvers(&self, rtol: f64) -> Run {
+        let rhs = Rhs::new(&self.dynamics);
+        let mut solver = ode_solvers::Dopri5::new(&rhs, 0.0, self.t_end, self.t_end, State::from(self.x0), rtol, rtol);
+        solver.set_output(OutputType::Sparse);
+        let stats = solver.integrate().expect("ode_solvers integrates");
+        let last = solver.y_out().last().expect("a final state");
+        let x: [f64; N] = last.as_slice().try_into().expect("8-state");
+        Run {
+            x,
+            rhs_evaluations: rhs.evaluations.get(),
+            accepted: stats.accepted_steps as usize,
+            rejected: stats.rejected_steps as usize,
+        }
+    }
+
+    /// Altitude (m) and osculating two-body apoapsis altitude (m) of a
+    /// canonical state (μ = R = 1; inertial velocity v_rel + Ω × r).
+    fn altitude_apoapsis_m(&self, x: &[f64; N]) -> (f64, f64) {
+        let (p, v) = self.dynamics.position_velocity(x);
+        let r = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+        let v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+        let energy = 0.5 * v2 - 1.0 / r;
+        let h = [p[1] * v[2] - p[2] * v[1], p[2] * v[0] - p[0] * v[2], p[0] * v[1] - p[1] * v[0]];
+        let h2 = h[0] * h[0] + h[1] * h[1] + h[2] * h[2];
+        let e = (1.0 + 2.0 * energy * h2).max(0.0).sqrt();
+        let a = -0.5 / energy;
+        let length = self.dynamics.scales().length_m;
+        ((x[R] - 1.0) * length, (a * (1.0 + e) - 1.0) * length)
+    }
+}
+
+/// Median wall time (s) of `f` over repeats filling `TIME_PER_CASE_S`.
+fn median_time<T>(mut f: impl FnMut() -> T) -> f64 {
+    let mut times = Vec::new();
+    let started = Instant::now();
+    while times.len() < MIN_REPEATS || started.elapsed().as_secs_f64() < TIME_PER_CASE_S {
+        let t = Instant::now();
+        black_box(f());
+        times.push(t.elapsed().as_secs_f64());
+    }
+    times.sort_by(f64::total_cmp);
+    times[times.len() / 2]
+}
+
+/// One row of the report.
+struct Row {
+    method: &'static str,
+    rtol: f64,
+    time_s: f64,
+    rhs_evaluations: usize,
+    accepted: usize,
+    rejected: usize,
+    /// Errors against the reference: altitude at t_end (m), apoapsis (m),
+    /// largest canonical component; for `simulate`, minimum altitude (m),
+    /// apoapsis (m), peak g-load (g₀).
+    errors: [f64; 3],
+}
+
+fn summary_values(s: &Summary) -> [f64; 3] {
+    let apo = s.orbit.as_ref().and_then(|o| o.apoapsis_altitude_m).unwrap_or(f64::NAN);
+    [s.min_altitude_m, apo, s.max_g_load]
+}
+
+fn rows() -> (Vec<Row>, f64, f64) {
+    let problem = Problem::new();
+    let reference = problem.acaps(RTOL_REF);
+    let peer_reference = problem.ode_solvers(RTOL_REF);
+    let (alt_ref, apo_ref) = problem.altitude_apoapsis_m(&reference.x);
+    let state_errors = |run: &Run| {
+        let (alt, apo) = problem.altitude_apoapsis_m(&run.x);
+        let max_component = run.x.iter().zip(&reference.x).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        [(alt - alt_ref).abs(), (apo - apo_ref).abs(), max_component]
+    };
+    let references_apart = state_errors(&peer_reference)[1];
+    let sim_options = SimulateOptions { samples: false, ..Default::default() };
+    let sim_ref = summary_values(&simulate_with_options(&mars2007(RTOL_REF), &sim_options).expect("flies").summary);
+    let mut rows = Vec::new();
+    for rtol in RTOLS {
+        for (method, run, time_s) in [
+            ("acaps Dopri5 (same RHS)", problem.acaps(rtol), median_time(|| problem.acaps(rtol))),
+            ("ode_solvers Dopri5 (same RHS)", problem.ode_solvers(rtol), median_time(|| problem.ode_solvers(rtol))),
+        ] {
+            rows.push(Row {
+                method,
+                rtol,
+                time_s,
+                rhs_evaluations: run.rhs_evaluations,
+                accepted: run.accepted,
+                rejected: run.rejected,
+                errors: state_errors(&run),
+            });
+        }
+        let mission = mars2007(rtol);
+        let t = simulate_with_options(&mission, &sim_options).expect("flies");
+        let v = summary_values(&t.summary);
+        rows.push(Row {
+            method: "acaps simulate (samples off)",
+            rtol,
+            time_s: median_time(|| simulate_with_options(&mission, &sim_options).expect("flies")),
+            rhs_evaluations: t.summary.stats.rhs_evaluations,
+            accepted: t.summary.stats.steps_accepted,
+            rejected: t.summary.stats.steps_rejected,
+            errors: [0, 1, 2].map(|i| (v[i] - sim_ref[i]).abs()),
+        });
+    }
+    (rows, problem.t_end * problem.dynamics.scales().time_s, references_apart)
+}
+
+fn report() {
+    let (rows, t_end_s, references_apart) = rows();
+    println!("Mars 2007, fidelity 5, lift up; fixed interval [0, {t_end_s:.6}] s (acaps exit time at rtol 1e-12)");
+    println!("reference: acaps Dopri5 at rtol 1e-12; ode_solvers at 1e-12 differs from it by {references_apart:.3e} m of apoapsis");
+    println!("time: median wall time of one trajectory; errors vs reference (simulate rows: vs simulate at 1e-12)");
+    println!();
+    println!(
+        "| method | rtol | time (µs) | RHS evals | accepted | rejected | altitude err at t_end / min-altitude err (m) | apoapsis err (m) | max state err (canonical) / peak-g err (g₀) |"
+    );
+    println!("|---|---|---|---|---|---|---|---|---|");
+    for r in &rows {
+        println!(
+            "| {} | {:.0e} | {:.1} | {} | {} | {} | {:.3e} | {:.3e} | {:.3e} |",
+            r.method,
+            r.rtol,
+            r.time_s * 1e6,
+            r.rhs_evaluations,
+            r.accepted,
+            r.rejected,
+            r.errors[0],
+            r.errors[1],
+            r.errors[2]
+        );
+    }
+    println!();
+    println!("| rtol | ode_solvers / acaps Dopri5 time | ode_solvers / acaps RHS evals |");
+    println!("|---|---|---|");
+    for pair in rows.chunks(3) {
+        let (a, o) = (&pair[0], &pair[1]);
+        println!(
+            "| {:.0e} | {:.2} | {:.2} |",
+            a.rtol,
+            o.time_s / a.time_s,
+            o.rhs_evaluations as f64 / a.rhs_evaluations as f64
+        );
+    }
+}
+
+/// The rows as JSON lines (read by benches/peers.py).
+fn json() {
+    let (rows, t_end_s, _) = rows();
+    for r in &rows {
+        println!(
+            "{{\"method\": \"{}\", \"rtol\": {:e}, \"time_s\": {:e}, \"rhs_evaluations\": {}, \"accepted\": {}, \"rejected\": {}, \"errors\": [{:e}, {:e}, {:e}], \"t_end_s\": {:e}}}",
+            r.method, r.rtol, r.time_s, r.rhs_evaluations, r.accepted, r.rejected, r.errors[0], r.errors[1], r.errors[2], t_end_s
+        );
+    }
+}
+
+fn criterion_benches(c: &mut Criterion) {
+    let problem = Problem::new();
+    let sim_options = SimulateOptions { samples: false, ..Default::default() };
+    let mut group = c.benchmark_group("mars2007_same_rhs");
+    for rtol in [1e-6, 1e-8, 1e-10] {
+        group.bench_function(format!("rtol_{rtol:e}/acaps_dopri5"), |b| b.iter(|| problem.acaps(black_box(rtol))));
+        group.bench_function(format!("rtol_{rtol:e}/ode_solvers_dopri5"), |b| {
+            b.iter(|| problem.ode_solvers(black_box(rtol)))
+        });
+        let mission = mars2007(rtol);
+        group.bench_function(format!("rtol_{rtol:e}/acaps_simulate"), |b| {
+            b.iter(|| simulate_with_options(black_box(&mission), &sim_options).expect("flies"))
+        });
+    }
+    group.finish();
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    if args.iter().any(|a| a == "--report") {
+        report();
+    } else if args.iter().any(|a| a == "--json") {
+        json();
+    } else {
+        let mut c = Criterion::default().configure_from_args();
+        criterion_benches(&mut c);
+        c.final_summary();
+    }
+}
