@@ -207,6 +207,8 @@ struct Row {
     /// largest canonical component; for `simulate`, minimum altitude (m),
     /// apoapsis (m), peak g-load (g₀).
     errors: [f64; 3],
+    /// The values the errors are of (same order).
+    values: [f64; 3],
 }
 
 fn summary_values(s: &Summary) -> [f64; 3] {
@@ -214,15 +216,21 @@ fn summary_values(s: &Summary) -> [f64; 3] {
     [s.min_altitude_m, apo, s.max_g_load]
 }
 
-fn rows() -> (Vec<Row>, f64, f64) {
+/// The rows, t_end (s), how far ode_solvers' 1e-12 run is from the
+/// reference (m of apoapsis), and the `simulate` reference values.
+fn rows() -> (Vec<Row>, f64, f64, [f64; 3]) {
     let problem = Problem::new();
     let reference = problem.acaps(RTOL_REF);
     let peer_reference = problem.ode_solvers(RTOL_REF);
     let (alt_ref, apo_ref) = problem.altitude_apoapsis_m(&reference.x);
-    let state_errors = |run: &Run| {
+    let state_values = |run: &Run| {
         let (alt, apo) = problem.altitude_apoapsis_m(&run.x);
         let max_component = run.x.iter().zip(&reference.x).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
-        [(alt - alt_ref).abs(), (apo - apo_ref).abs(), max_component]
+        [alt, apo, max_component]
+    };
+    let state_errors = |run: &Run| {
+        let v = state_values(run);
+        [(v[0] - alt_ref).abs(), (v[1] - apo_ref).abs(), v[2]]
     };
     let references_apart = state_errors(&peer_reference)[1];
     let sim_options = SimulateOptions { samples: false, ..Default::default() };
@@ -241,6 +249,7 @@ fn rows() -> (Vec<Row>, f64, f64) {
                 accepted: run.accepted,
                 rejected: run.rejected,
                 errors: state_errors(&run),
+                values: state_values(&run),
             });
         }
         let mission = mars2007(rtol);
@@ -254,13 +263,14 @@ fn rows() -> (Vec<Row>, f64, f64) {
             accepted: t.summary.stats.steps_accepted,
             rejected: t.summary.stats.steps_rejected,
             errors: [0, 1, 2].map(|i| (v[i] - sim_ref[i]).abs()),
+            values: v,
         });
     }
-    (rows, problem.t_end * problem.dynamics.scales().time_s, references_apart)
+    (rows, problem.t_end * problem.dynamics.scales().time_s, references_apart, sim_ref)
 }
 
 fn report() {
-    let (rows, t_end_s, references_apart) = rows();
+    let (rows, t_end_s, references_apart, _) = rows();
     println!("Mars 2007, fidelity 5, lift up; fixed interval [0, {t_end_s:.6}] s (acaps exit time at rtol 1e-12)");
     println!("reference: acaps Dopri5 at rtol 1e-12; ode_solvers at 1e-12 differs from it by {references_apart:.3e} m of apoapsis");
     println!("time: median wall time of one trajectory; errors vs reference (simulate rows: vs simulate at 1e-12)");
@@ -297,15 +307,20 @@ fn report() {
     }
 }
 
-/// The rows as JSON lines (read by benches/peers.py).
+/// The rows as JSON lines (read by benches/peers.py), then one line with
+/// the `simulate` reference values (min altitude m, apoapsis m, peak g).
 fn json() {
-    let (rows, t_end_s, _) = rows();
+    let (rows, t_end_s, references_apart, sim_ref) = rows();
     for r in &rows {
         println!(
-            "{{\"method\": \"{}\", \"rtol\": {:e}, \"time_s\": {:e}, \"rhs_evaluations\": {}, \"accepted\": {}, \"rejected\": {}, \"errors\": [{:e}, {:e}, {:e}], \"t_end_s\": {:e}}}",
-            r.method, r.rtol, r.time_s, r.rhs_evaluations, r.accepted, r.rejected, r.errors[0], r.errors[1], r.errors[2], t_end_s
+            "{{\"method\": \"{}\", \"rtol\": {:e}, \"time_s\": {:e}, \"rhs_evaluations\": {}, \"accepted\": {}, \"rejected\": {}, \"errors\": [{:e}, {:e}, {:e}], \"values\": [{:e}, {:e}, {:e}], \"t_end_s\": {:e}}}",
+            r.method, r.rtol, r.time_s, r.rhs_evaluations, r.accepted, r.rejected, r.errors[0], r.errors[1], r.errors[2], r.values[0], r.values[1], r.values[2], t_end_s
         );
     }
+    println!(
+        "{{\"reference\": {{\"rtol\": {RTOL_REF:e}, \"min_altitude_m\": {:e}, \"apoapsis_altitude_m\": {:e}, \"max_g_load\": {:e}, \"ode_solvers_reference_apart_m\": {:e}}}}}",
+        sim_ref[0], sim_ref[1], sim_ref[2], references_apart
+    );
 }
 
 fn criterion_benches(c: &mut Criterion) {

@@ -1,0 +1,1 @@
+"""Helpers of benches/peers.py (the numpy/math model of the equations)."""
