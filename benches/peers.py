@@ -204,6 +204,15 @@ def acaps_python(ref: dict | None, quick: bool) -> list[dict]:
     return rows
 
 
+def py_module_path() -> str:
+    try:
+        import acaps  # type: ignore
+
+        return str(Path(acaps.__file__).parent)
+    except ImportError:
+        return "not installed"
+
+
 def acaps_row(method, rtol, secs, stats, values, ref):
     err = {}
     if ref:
@@ -606,18 +615,35 @@ def main() -> int:
         print(f"- {n}")
 
     acaps_by_rtol = {r["rtol"]: r for r in rust_rows if r["family"] == "acaps"} or {r["rtol"]: r for r in cli_rows}
+    fixed_by_rtol = {r["rtol"]: r for r in rust_rows if r["method"].startswith("acaps Dopri5")}
+    # The installed acaps module may be built from another commit than this
+    # checkout (e.g. from the python branch before it is merged): say so when
+    # its work differs from the in-process Rust run at the same tolerance.
+    differ = [r["rtol"] for r in py_rows if r["rtol"] in acaps_by_rtol and r["nfev"] != acaps_by_rtol[r["rtol"]]["nfev"]]
+    if differ:
+        print(
+            f"\nWARNING: the installed acaps Python module ({py_module_path()}) does not run the same core as this checkout: "
+            f"its RHS evaluations differ from the Rust run at rtol {', '.join(f'{t:g}' for t in differ)}; "
+            "its rows measure that other build (rebuild it from this checkout: pip install ./crates/acaps-py)"
+        )
+        for r in py_rows:
+            r["method"] += " (other core build)"
     print()
     print("| method | tol | time (ms) | RHS evals | steps (acc+rej) | min-alt err (m) | apoapsis err (m) | peak-g err (g₀) | time / acaps (same tol) |")
     print("|---|---|---|---|---|---|---|---|---|")
     for r in all_rows:
-        a = acaps_by_rtol.get(r["rtol"])
+        a = (fixed_by_rtol if r["family"] == "fixed" else acaps_by_rtol).get(r["rtol"])
         ratio = f"{r['time_s'] / a['time_s']:.3g}" if a else "—"
         e = r["err"]
         print(
             f"| {r['method']} | {r['rtol']:.0e} | {r['time_s'] * 1e3:.4g} | {r['nfev']} | {r['steps']} | "
             f"{fmt_err(e.get('min_alt_m', e.get('alt_end_m')))} | {fmt_err(e.get('apo_m'))} | {fmt_err(e.get('peak_g', e.get('state')))} | {ratio} |"
         )
-    print("\n(fixed-interval rows: errors are of the altitude at t_end, the osculating apoapsis at t_end and the largest canonical state component; AMAT rows: against AMAT's own run at tolerance 1e-12)")
+    print(
+        "\n(fixed-interval rows: errors are of the altitude at t_end, the osculating apoapsis at t_end and the largest canonical state component, "
+        "and the ratio is to acaps Dopri5 on the same fixed interval; AMAT rows: errors against AMAT's own run at tolerance 1e-12; "
+        "every other row: errors against acaps simulate at 1e-12, ratio to acaps simulate [Rust])"
+    )
 
     groups: dict[str, list[dict]] = {
         "acaps": [r for r in rust_rows if r["family"] == "acaps"] or cli_rows,
@@ -637,7 +663,7 @@ def main() -> int:
         print("| method | time at equal accuracy (ms) | ratio to acaps |")
         print("|---|---|---|")
         for key, rows in groups.items():
-            if key in ("acaps", "fixed-acaps") or not rows:
+            if key in ("acaps", "fixed-acaps", "fixed-ode") or not rows:
                 continue
             t, bound = equal_accuracy_time(rows, e8)
             if t is None:
