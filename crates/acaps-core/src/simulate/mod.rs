@@ -368,9 +368,13 @@ impl<'a> Flight<'a> {
         let (t, x, dx) = (self.integ.t(), self.integ.x(), self.integ.dx());
         let (r, rdot) = (x[R], dx[R]);
         let h = self.integ.step_size().abs();
-        // Next boundary in the direction of motion.
-        let i = self.kinks.partition_point(|&k| k <= r);
-        let boundary = if rdot > 0.0 { self.kinks.get(i)? } else { self.kinks.get(i.checked_sub(1)?)? };
+        // Next boundary strictly ahead in the direction of motion (a step
+        // that starts on a boundary looks for the following one).
+        let boundary = if rdot > 0.0 {
+            self.kinks.get(self.kinks.partition_point(|&k| k <= r))?
+        } else {
+            self.kinks.get(self.kinks.partition_point(|&k| k < r).checked_sub(1)?)?
+        };
         let dt = (boundary - r) / rdot;
         (dt > 0.0 && dt < h).then_some(t + dt * KINK_OVERSHOOT)
     }
@@ -521,10 +525,10 @@ impl<'a> Flight<'a> {
                 time_s: self.seconds(t),
                 altitude_m: fs.altitude_m,
                 latitude_deg: fs.latitude_rad.to_degrees(),
-                longitude_deg: output::wrap_deg(fs.longitude_rad.to_degrees()),
+                longitude_deg: crate::math::wrap_360_deg(fs.longitude_rad.to_degrees()),
                 speed_m_s: fs.speed_m_s,
                 flight_path_angle_deg: fs.flight_path_angle_rad.to_degrees(),
-                heading_deg: output::wrap_deg(90.0 - fs.heading_rad.to_degrees()),
+                heading_deg: crate::math::wrap_360_deg(90.0 - fs.heading_rad.to_degrees()),
                 mass_kg: fs.mass_kg,
             },
             orbit: orbit.map(|o| o.summary),
