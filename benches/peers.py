@@ -647,7 +647,9 @@ def main() -> int:
 
     groups: dict[str, list[dict]] = {
         "acaps": [r for r in rust_rows if r["family"] == "acaps"] or cli_rows,
-        "acaps-py": py_rows,
+        # (an acaps module from another build is in the tables, flagged,
+        # but not in the plot: the plot is of this checkout)
+        "acaps-py": [] if differ else py_rows,
         "fixed-acaps": [r for r in rust_rows if r["method"].startswith("acaps Dopri5")],
         "fixed-ode": [r for r in rust_rows if r["method"].startswith("ode_solvers")],
         "RK45": [r for r in sp_rows if "RK45" in r["method"]],
