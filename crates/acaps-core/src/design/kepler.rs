@@ -70,9 +70,71 @@ pub fn propagate(r0: [f64; 3], v0: [f64; 3], mu: f64, dt: f64) -> ([f64; 3], [f6
     (r, v)
 }
 
+/// Positions on the ellipse through (r0, v0) at the times `dt` after it
+/// (ascending), by Kepler's equation in eccentric-anomaly difference form
+/// (Vallado §2.3; the Lagrange f and g functions):
+/// n Δt = ΔE − (1 − r₀/a) sin ΔE + (r₀·v₀)/√(μa) (1 − cos ΔE),
+/// r = (1 − a/r₀ (1 − cos ΔE)) r₀ + (Δt − (ΔE − sin ΔE)/n) v₀,
+/// solved by Newton from the previous time's ΔE. For sampling a closed
+/// orbit it is several times cheaper than [`propagate`] per point and
+/// agrees with it to rounding. `None` unless the orbit is closed.
+pub fn elliptic_positions(r0: [f64; 3], v0: [f64; 3], mu: f64, dt: &[f64]) -> Option<Vec<[f64; 3]>> {
+    let r0n = dot(r0, r0).sqrt();
+    let inv_a = 2.0 / r0n - dot(v0, v0) / mu;
+    if inv_a.is_nan() || inv_a <= 0.0 {
+        return None;
+    }
+    let a = 1.0 / inv_a;
+    let n = (mu * inv_a * inv_a * inv_a).sqrt();
+    let c = 1.0 - r0n * inv_a;
+    let s = dot(r0, v0) / (mu * a).sqrt();
+    let mut de = 0.0f64;
+    let mut out = Vec::with_capacity(dt.len());
+    for &t in dt {
+        let m = n * t;
+        // Warm start: the previous ΔE moved on by the mean motion.
+        de += m - (de - c * de.sin() + s * (1.0 - de.cos()));
+        // Newton; |Δ| falls quadratically from a guess within ~0.1 rad, so
+        // 30 iterations is a bound that is never reached in practice.
+        for _ in 0..30 {
+            let (sd, cd) = crate::math::sin_cos(de);
+            let f = de - c * sd + s * (1.0 - cd) - m;
+            let step = f / (1.0 - c * cd + s * sd);
+            de -= step;
+            if step.abs() <= 1e-15 * de.abs().max(1.0) {
+                break;
+            }
+        }
+        let (sd, cd) = crate::math::sin_cos(de);
+        let f = 1.0 - a / r0n * (1.0 - cd);
+        let g = t - (de - sd) / n;
+        out.push([f * r0[0] + g * v0[0], f * r0[1] + g * v0[1], f * r0[2] + g * v0[2]]);
+    }
+    Some(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The elliptic sampler against the universal-variable propagator (an
+    /// independent formulation) over two periods of an e = 0.6 ellipse:
+    /// 1e-10 of the semi-major axis (both are accurate to ~1e-13).
+    #[test]
+    fn elliptic_positions_match_the_universal_propagator() {
+        let (r0, v0) = ([1.0, 0.1, 0.2], [-0.3, 1.15, 0.2]);
+        let a = 1.0 / (2.0 / dot(r0, r0).sqrt() - dot(v0, v0));
+        let period = std::f64::consts::TAU * a.powf(1.5);
+        let times: Vec<f64> = (0..=720).map(|k| 2.0 * period * k as f64 / 720.0).collect();
+        let fast = elliptic_positions(r0, v0, 1.0, &times).unwrap();
+        for (t, p) in times.iter().zip(&fast) {
+            let (q, _) = propagate(r0, v0, 1.0, *t);
+            for i in 0..3 {
+                assert!((p[i] - q[i]).abs() < 1e-10 * a, "t = {t}: {p:?} vs {q:?}");
+            }
+        }
+        assert!(elliptic_positions([1.0, 0.0, 0.0], [0.0, 1.5, 0.0], 1.0, &[1.0]).is_none());
+    }
 
     fn energy(r: [f64; 3], v: [f64; 3]) -> f64 {
         0.5 * dot(v, v) - 1.0 / dot(r, r).sqrt()

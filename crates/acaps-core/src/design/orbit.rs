@@ -295,13 +295,17 @@ pub fn sample_orbit(orbit: &OrbitAfterExit, mu: f64, radius_m: f64, rotation_rad
             hi
         }
     };
-    (0..=n)
-        .map(|k| {
-            let dt = span * k as f64 / n as f64;
-            let (r, _) = super::kepler::propagate(orbit.position_m, orbit.velocity_m_s, mu, dt);
+    let times: Vec<f64> = (0..=n).map(|k| span * k as f64 / n as f64).collect();
+    let (r0, v0) = (orbit.position_m, orbit.velocity_m_s);
+    let positions = super::kepler::elliptic_positions(r0, v0, mu, &times)
+        .unwrap_or_else(|| times.iter().map(|&dt| super::kepler::propagate(r0, v0, mu, dt).0).collect());
+    times
+        .iter()
+        .zip(positions)
+        .map(|(&dt, r)| {
             let t = orbit.exit_time_s + dt;
             // Planet-fixed = inertial rotated back by Ω t.
-            let (s, c) = (rotation_rad_s * t).sin_cos();
+            let (s, c) = crate::math::sin_cos(rotation_rad_s * t);
             let pf = [c * r[0] + s * r[1], -s * r[0] + c * r[1], r[2]];
             let rn = norm(r);
             OrbitSample {
