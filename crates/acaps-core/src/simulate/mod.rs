@@ -292,7 +292,13 @@ impl<'a> Flight<'a> {
             r_interface: (radius + sim.interface_altitude_m) / length,
             r_surface: 1.0,
             r_table_bottom: atm_bottom.map(|h| (radius + h) / length),
-            samples: Vec::new(),
+            // Room for every output time up to the limit (a run that exits
+            // early uses part of it): no regrowth in the step loop.
+            samples: if options.samples {
+                Vec::with_capacity((sim.duration_s / sim.output_step_s).min(1e6) as usize + 2)
+            } else {
+                Vec::new()
+            },
             min_altitude: (0.0, s0.altitude_m),
             // The trackers work in canonical units (heat-rate integrand
             // ρ̄^N v̄^M and acceleration in V²/R), like their `push` values.
