@@ -460,7 +460,9 @@ impl<'a> Flight<'a> {
         // Peaks of heat rate and g-load.
         let system = &mut self.system;
         let heat = |_t: f64, x: &[f64; N]| -> f64 { dynamics.heat_rate(x) };
-        let f_end = heat(t_cut, &x_cut);
+        // At an uncut step end the FSAL derivative already holds the
+        // heat-rate integrand there (dQ̄/dt̄ = ρ̄^N v̄^M, MODEL.md §6).
+        let f_end = if cut.is_none() { self.integ.dx()[crate::dynamics::HEAT] } else { heat(t_cut, &x_cut) };
         self.heat.push(seg, t_cut, f_end, PEAK_T_TOL, heat);
         let mut g = |t: f64, x: &[f64; N]| -> f64 {
             let c = system.command(t, x);
@@ -590,9 +592,9 @@ pub const SINGULAR_POLE: &str = "at a pole";
 
 /// An error if `x` is at a singularity of the equations (MODEL.md §8).
 fn check_singular(dynamics: &Dynamics, t: f64, x: &[f64; N]) -> Result<(), SimulationError> {
-    let what = if x[LAT].cos().abs() < SINGULAR {
+    let what = if crate::math::sin_cos(x[LAT]).1.abs() < SINGULAR {
         SINGULAR_POLE
-    } else if x[GAMMA].cos().abs() < SINGULAR {
+    } else if crate::math::sin_cos(x[GAMMA]).1.abs() < SINGULAR {
         "flight-path angle at ±90 deg (vertical flight)"
     } else if x[V].abs() < SINGULAR {
         "speed relative to the planet is zero"
