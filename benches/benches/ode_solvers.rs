@@ -114,16 +114,7 @@ impl Problem {
     fn new() -> Self {
         let mission = mars2007(RTOL_REF);
         let dynamics = simulate::dynamics(&mission).expect("dynamics");
-        let e = &mission.entry;
-        let x0 = dynamics.canonical_state(
-            e.altitude_m,
-            e.longitude_deg.to_radians(),
-            e.latitude_deg.to_radians(),
-            e.speed_m_s,
-            // acaps' heading is the azimuth; the core's ψ = 90° − azimuth.
-            (90.0 - e.heading_deg).to_radians(),
-            e.flight_path_angle_deg.to_radians(),
-        );
+        let x0 = dynamics.entry_state(&mission.entry);
         let exit = simulate_with_options(&mission, &SimulateOptions { samples: false, ..Default::default() })
             .expect("reference flight");
         let t_end = exit.summary.final_state.time_s / dynamics.scales().time_s;

@@ -298,6 +298,20 @@ impl Dynamics {
         ]
     }
 
+    /// The canonical state of a mission's entry: degrees to radians, and the
+    /// interface heading (azimuth A, clockwise from north) to the Vinh
+    /// heading ψ = 90° − A (MODEL.md §1), here and nowhere else.
+    pub fn entry_state(&self, e: &crate::mission::EntryState) -> [f64; N] {
+        self.canonical_state(
+            e.altitude_m,
+            e.longitude_deg.to_radians(),
+            e.latitude_deg.to_radians(),
+            e.speed_m_s,
+            (90.0 - e.heading_deg).to_radians(),
+            e.flight_path_angle_deg.to_radians(),
+        )
+    }
+
     /// The SI flight state of a canonical state.
     pub fn flight_state(&self, x: &[f64; N]) -> FlightState {
         let s = &self.scales;

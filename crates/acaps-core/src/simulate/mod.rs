@@ -243,14 +243,7 @@ impl<'a> Flight<'a> {
         let e = &mission.entry;
         let scales = *dynamics.scales();
         let tau = scales.time_s;
-        let x0 = dynamics.canonical_state(
-            e.altitude_m,
-            e.longitude_deg.to_radians(),
-            e.latitude_deg.to_radians(),
-            e.speed_m_s,
-            (90.0 - e.heading_deg).to_radians(),
-            e.flight_path_angle_deg.to_radians(),
-        );
+        let x0 = dynamics.entry_state(e);
         let t_end = sim.duration_s / tau;
         let rate = guidance.rate();
         let mut stops: Vec<f64> = match rate {
