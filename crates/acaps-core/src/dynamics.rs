@@ -198,6 +198,9 @@ pub struct Dynamics {
     g0: f64,
     /// Exhaust speed g₀ Isp / V.
     exhaust_speed: f64,
+    /// The table shell of the last density lookup (a search hint: results
+    /// do not depend on it).
+    shell_hint: std::cell::Cell<usize>,
     /// Whether the aerodynamics need Mach, and the planet's gas for Mach
     /// from temperature where the atmosphere has no speed of sound.
     mach: Option<Option<Gas>>,
@@ -247,6 +250,7 @@ impl Dynamics {
             area: density_kg_m3 * vehicle.area_m2 * length_m / mass_kg,
             g0: STANDARD_GRAVITY_M_S2 * length_m / (speed_m_s * speed_m_s),
             exhaust_speed: STANDARD_GRAVITY_M_S2 * vehicle.isp_s / speed_m_s,
+            shell_hint: std::cell::Cell::new(0),
             mach: vehicle.aerodynamics.needs_mach().then_some(planet.gas),
         }
     }
@@ -369,7 +373,7 @@ impl Dynamics {
         let command = &controls.command;
         let (v, m) = (x[V], x[MASS]);
         let altitude_m = self.altitude_m(x);
-        let density_kg_m3 = self.atmosphere.density(altitude_m);
+        let density_kg_m3 = self.atmosphere.density_hinted(altitude_m, &self.shell_hint);
         let rho = density_kg_m3 / self.scales.density_kg_m3;
         // Mach only for the aerodynamic tables (the hot path skips it otherwise).
         let mach = match self.mach {
@@ -405,7 +409,7 @@ impl Dynamics {
     /// The heat-rate integrand at `x` alone (canonical), for peak searches.
     #[inline]
     pub fn heat_rate(&self, x: &[f64; N]) -> f64 {
-        let rho = self.atmosphere.density(self.altitude_m(x)) / self.scales.density_kg_m3;
+        let rho = self.atmosphere.density_hinted(self.altitude_m(x), &self.shell_hint) / self.scales.density_kg_m3;
         self.heat_integrand(rho, x[V])
     }
 

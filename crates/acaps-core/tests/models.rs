@@ -361,3 +361,27 @@ fn gravity_equator_closed_form() {
     assert!(rel(gr, -g0 * (1.0 - 3.0 * j2 - 4.0 * j3)) < 1e-14);
     assert_eq!(gphi, 0.0);
 }
+
+/// The hinted density lookup (shell search started at the previous shell)
+/// returns exactly what the plain lookup returns, whatever the hint: on a
+/// descending-then-climbing sweep through every shell, below and above the
+/// table, at the nodes, and from deliberately wrong hints.
+#[test]
+fn hinted_density_equals_plain_density_bit_for_bit() {
+    let t = acaps_core::atmosphere::builtin_table("mars-gram-mean").unwrap();
+    let hint = std::cell::Cell::new(0usize);
+    let mut altitudes: Vec<f64> = (0..=3000).map(|i| 150e3 - 0.06e3 * i as f64).collect(); // 150 km → −30 km
+    altitudes.extend(altitudes.clone().into_iter().rev());
+    altitudes.extend(t.altitudes_m().iter().copied());
+    altitudes.extend([f64::NAN, -1e9, 1e9]);
+    for &h in &altitudes {
+        let plain = t.density(h);
+        let hinted = t.density_hinted(h, &hint);
+        assert!(plain == hinted || (plain.is_nan() && hinted.is_nan()), "h = {h}: {plain} vs {hinted}");
+        for wrong in [0, 3, 7, 12, 13, 99] {
+            let w = std::cell::Cell::new(wrong);
+            let v = t.density_hinted(h, &w);
+            assert!(plain == v || (plain.is_nan() && v.is_nan()), "h = {h}, hint {wrong}");
+        }
+    }
+}

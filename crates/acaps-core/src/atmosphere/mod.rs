@@ -81,6 +81,15 @@ impl Atmosphere {
             Atmosphere::Us76(u) => u.density(altitude_m),
         }
     }
+    /// [`Atmosphere::density`] with a table's shell search started at
+    /// `hint` (see [`Table::density_hinted`]); identical results.
+    #[inline]
+    pub fn density_hinted(&self, altitude_m: f64, hint: &std::cell::Cell<usize>) -> f64 {
+        match self {
+            Atmosphere::Table(t) => t.density_hinted(altitude_m, hint),
+            _ => self.density(altitude_m),
+        }
+    }
     /// All properties the model has at `altitude_m`.
     pub fn sample(&self, altitude_m: f64) -> AtmosphereSample {
         match self {

@@ -358,6 +358,29 @@ impl Table {
         self.density_at(p)
     }
 
+    /// [`Table::density`] starting the shell search at `hint` (the shell of
+    /// the previous call): along a trajectory successive altitudes are
+    /// nearly always in the same shell, so this skips the binary search and
+    /// its unpredictable branches. The shell found is written back. The
+    /// result is identical to `density` (same shell, same formula).
+    #[inline]
+    pub fn density_hinted(&self, altitude_m: f64, hint: &std::cell::Cell<usize>) -> f64 {
+        let h = &self.altitudes_m;
+        let last = h.len() - 2;
+        let k = hint.get().min(last);
+        // The shell `locate` picks: the last k with h[k] ≤ h (k ≥ 1), else 0,
+        // and at most the last shell.
+        let fits = (k == 0 || h[k] <= altitude_m) && (k == last || altitude_m < h[k + 1]);
+        let p = if fits {
+            Position { shell: k, offset_m: altitude_m - h[k], weight: 0.0 }
+        } else {
+            let p = self.locate(altitude_m);
+            hint.set(p.shell);
+            p
+        };
+        self.density_at(p)
+    }
+
     #[inline]
     fn density_at(&self, p: Position) -> f64 {
         if p.offset_m == 0.0 {
