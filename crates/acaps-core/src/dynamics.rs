@@ -503,7 +503,8 @@ fn pow(base: f64, exponent: f64) -> f64 {
 mod pow_tests {
     /// exp(M ln x) against `powf` over the ranges of a heating law: x from
     /// 1e-12 to 1e2 (canonical density and speed), M in [0, 4]: within
-    /// 1e-14 relative ((2 + |M ln x|) ε ≤ 115 ε for |ln x| ≤ 28, M ≤ 4).
+    /// 2e-14 relative (the bound (2 + |M ln x|) ε is ≤ 115 ε = 2.6e-14 for
+    /// |ln x| ≤ 28, M ≤ 4).
     #[test]
     fn pow_matches_powf_to_a_few_ulp() {
         for i in 0..=400 {
