@@ -2,7 +2,6 @@
 
 use std::fmt::Write as _;
 
-use acaps_core::guidance::ScheduledGuidance;
 use acaps_core::mission::{GuidanceSpec, Mission};
 use acaps_core::simulate::{simulate_with_options, SimulateOptions, Summary, Trajectory};
 
@@ -46,17 +45,7 @@ pub fn load(path: &std::path::Path, o: &Overrides) -> Result<Mission, String> {
         mission.simulation.duration_s = t;
     }
     if let Some(b) = o.run.bank_deg {
-        let bank = b.to_radians();
-        mission.guidance = match &mission.guidance {
-            GuidanceSpec::Constant(c) => GuidanceSpec::Constant(acaps_core::guidance::Command { bank_rad: bank, ..*c }),
-            GuidanceSpec::Schedule(s) => {
-                let mut nodes = s.nodes().to_vec();
-                for n in &mut nodes {
-                    n.command.bank_rad = bank;
-                }
-                GuidanceSpec::Schedule(ScheduledGuidance::new(nodes))
-            }
-        };
+        mission.guidance = mission.guidance.with_bank(b.to_radians());
     }
     mission.validate().map_err(|e| format!("after command-line overrides: {e}"))?;
     Ok(mission)

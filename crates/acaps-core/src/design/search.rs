@@ -18,8 +18,7 @@
 
 use crate::design::limits::{Bank, DesignError};
 use crate::design::orbit::ConicType;
-use crate::guidance::ScheduledGuidance;
-use crate::mission::{GuidanceSpec, Mission};
+use crate::mission::Mission;
 use crate::simulate::{simulate_with_options, SimulateOptions, SimulationError, Termination, Trajectory, SINGULAR_POLE};
 
 /// What the searches need of one flown entry angle.
@@ -119,17 +118,7 @@ impl Flyer {
     /// α and thrust with the bank replaced, as `acaps simulate --bank-deg`).
     pub fn new(mission: &Mission, bank: Bank) -> Self {
         let mut mission = mission.clone();
-        let bank_rad = bank.bank_rad();
-        mission.guidance = match &mission.guidance {
-            GuidanceSpec::Constant(c) => GuidanceSpec::Constant(crate::guidance::Command { bank_rad, ..*c }),
-            GuidanceSpec::Schedule(s) => {
-                let mut nodes = s.nodes().to_vec();
-                for n in &mut nodes {
-                    n.command.bank_rad = bank_rad;
-                }
-                GuidanceSpec::Schedule(ScheduledGuidance::new(nodes))
-            }
-        };
+        mission.guidance = mission.guidance.with_bank(bank.bank_rad());
         let radius_m = mission.planet.radius_m;
         Self { mission, bank, radius_m, probes: Vec::new(), flown: 0 }
     }

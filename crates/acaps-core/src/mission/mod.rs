@@ -93,6 +93,32 @@ pub enum GuidanceSpec {
     Schedule(ScheduledGuidance),
 }
 
+impl GuidanceSpec {
+    /// The same guidance with the bank angle replaced by `bank_rad`
+    /// everywhere: a constant command keeps its α and thrust; a schedule
+    /// keeps its nodes' times, α and thrust (what `acaps simulate
+    /// --bank-deg` and the lift-up / lift-down design searches fly).
+    ///
+    /// ```
+    /// use acaps_core::guidance::Command;
+    /// use acaps_core::mission::GuidanceSpec;
+    /// let g = GuidanceSpec::Constant(Command { thrust_n: 5.0, ..Command::default() }).with_bank(1.0);
+    /// assert_eq!(g, GuidanceSpec::Constant(Command { bank_rad: 1.0, thrust_n: 5.0, ..Command::default() }));
+    /// ```
+    pub fn with_bank(&self, bank_rad: f64) -> Self {
+        match self {
+            GuidanceSpec::Constant(c) => GuidanceSpec::Constant(Command { bank_rad, ..*c }),
+            GuidanceSpec::Schedule(s) => {
+                let mut nodes = s.nodes().to_vec();
+                for n in &mut nodes {
+                    n.command.bank_rad = bank_rad;
+                }
+                GuidanceSpec::Schedule(ScheduledGuidance::new(nodes))
+            }
+        }
+    }
+}
+
 /// `[simulation]`: models and numerics.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimulationSettings {
