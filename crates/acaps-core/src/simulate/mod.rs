@@ -271,7 +271,6 @@ impl<'a> Flight<'a> {
         let radius = length; // R̄ = 1
         let atm_bottom = dynamics.atmosphere().lower_limit_m();
         let command0 = system.command(0.0, &x0);
-        let s0 = output::sample(dynamics, 0.0, &x0, &command0);
         let f0 = dynamics.forces(&x0, &command0);
         let mut flight = Self {
             integ,
@@ -292,7 +291,7 @@ impl<'a> Flight<'a> {
             } else {
                 Vec::new()
             },
-            min_altitude: (0.0, s0.altitude_m),
+            min_altitude: (0.0, dynamics.altitude_m(&x0)),
             // The trackers work in canonical units (heat-rate integrand
             // ρ̄^N v̄^M and acceleration in V²/R), like their `push` values.
             heat: PeakTracker::new(0.0, f0.heat_rate),
@@ -309,7 +308,7 @@ impl<'a> Flight<'a> {
             system,
         };
         if flight.samples_on {
-            flight.samples.push(s0);
+            flight.samples.push(output::sample(dynamics, 0.0, &x0, &command0));
             flight.next_output = 1;
         }
         check_singular(dynamics, 0.0, &x0)?;
