@@ -255,21 +255,36 @@ fn reaching_zero_speed_is_a_clear_error() {
 /// kinks of the log-linear density (MODEL.md §4) sit at step ends: at
 /// rtol 1e-8 on Mars 2007 (fidelity 5) fewer than 5 % of the steps are
 /// rejected (a third were when steps straddled the kinks), and the apoapsis
-/// after exit is within 50 m of an rtol 1e-12 reference (210 m before; it
-/// is the most error-sensitive output: a 3.6 Mm apoapsis from a 4.2 km/s exit).
+/// after exit is within 5 m of an rtol 1e-12 reference (1.2 m measured;
+/// 6.9 m with a linear prediction of the crossing, 210 m with steps
+/// straddling the kinks). The apoapsis is the most error-sensitive output:
+/// a 3.6 Mm apoapsis from a 4.2 km/s exit.
+///
+/// Tolerance proportionality: every 100× tighter rtol cuts the apoapsis
+/// error by at least 10× (measured 160× and 125×; a 5th-order method with
+/// tolerance-driven steps gives ~100×). An overshoot past the kinks that did
+/// not shrink with the tolerance would break this: at a fixed 0.1 % the
+/// error at 1e-10 was 0.35 m, only 3.4× below that at 1e-8.
 #[test]
 fn steps_end_at_table_shell_crossings() {
     let mut m = mars2007();
     m.set_fidelity(5).unwrap();
-    m.simulation.rtol = 1e-8;
-    let loose = simulate(&m).unwrap().summary;
-    m.simulation.rtol = 1e-12;
-    let tight = simulate(&m).unwrap().summary;
+    let mut run = |rtol: f64| {
+        m.simulation.rtol = rtol;
+        simulate(&m).unwrap().summary
+    };
+    let loose = run(1e-8);
+    let tight = run(1e-12);
     let st = loose.stats;
     println!("rtol 1e-8: {} accepted, {} rejected, {} RHS", st.steps_accepted, st.steps_rejected, st.rhs_evaluations);
     assert!(st.steps_rejected * 20 < st.steps_accepted, "{st:?}");
     let apo = |s: &acaps_core::simulate::Summary| s.orbit.unwrap().apoapsis_altitude_m.unwrap();
     let err = (apo(&loose) - apo(&tight)).abs();
     println!("apoapsis error at rtol 1e-8: {err:.2} m");
-    assert!(err < 50.0, "{err} m");
+    assert!(err < 5.0, "{err} m");
+    let errors: Vec<f64> = [1e-7, 1e-9, 1e-11].iter().map(|&r| (apo(&run(r)) - apo(&tight)).abs()).collect();
+    println!("apoapsis errors at rtol 1e-7, 1e-9, 1e-11: {errors:?} m");
+    for pair in errors.windows(2) {
+        assert!(pair[1] * 10.0 <= pair[0], "{errors:?}");
+    }
 }

@@ -449,6 +449,41 @@ impl<const N: usize> Dopri5<N> {
     pub fn step_size(&self) -> f64 {
         self.dir * self.h_abs
     }
+    /// Replaces the proposed size of the next step by `h_abs` (a magnitude:
+    /// the direction is kept), bounded by `max_step`.
+    ///
+    /// For a driver that knows the last step's error estimate does not
+    /// describe the flow ahead: e.g. a step ended just past a point where
+    /// the derivative of the right-hand side jumps, whose estimate is
+    /// dominated by the jump, while the smooth flow beyond it supports the
+    /// step proposed before. A proposal that is too large is simply
+    /// rejected and shrunk by the usual control. Errors: `h_abs` not finite
+    /// and positive ([`IntegratorError::InvalidOption`], field `h_abs`).
+    ///
+    /// ```
+    /// use acaps_core::integrator::{Dopri5, OdeSystem, Options};
+    /// struct Decay;
+    /// impl OdeSystem<1> for Decay {
+    ///     fn rhs(&mut self, _t: f64, x: &[f64; 1], dx: &mut [f64; 1]) { dx[0] = -x[0]; }
+    /// }
+    /// let mut solver = Dopri5::new(&mut Decay, 0.0, [1.0], 10.0, Options::uniform(1e-9, 1e-12))?;
+    /// solver.propose_step_size(0.125)?;
+    /// assert_eq!(solver.step_size(), 0.125);
+    /// assert!(solver.propose_step_size(-1.0).is_err());
+    /// # Ok::<(), acaps_core::integrator::IntegratorError>(())
+    /// ```
+    pub fn propose_step_size(&mut self, h_abs: f64) -> Result<(), IntegratorError> {
+        if !(h_abs.is_finite() && h_abs > 0.0) {
+            return Err(IntegratorError::InvalidOption {
+                field: "h_abs",
+                value: h_abs,
+                allowed: "must be finite and positive",
+            });
+        }
+        self.h_abs = h_abs.min(self.options.max_step);
+        Ok(())
+    }
+
     /// Work counters so far.
     #[inline]
     pub fn stats(&self) -> Stats {

@@ -195,9 +195,13 @@ const EVENT_T_TOL: f64 = 1e-12;
 /// time error δt changes the peak value by O(δt²); 1e-9 (~1 µs) is far more
 /// than enough.
 const PEAK_T_TOL: f64 = 1e-9;
-/// Factor past the predicted crossing of a table shell at which a step is
-/// ended (see `Flight::next_kink`).
-const KINK_OVERSHOOT: f64 = 1.001;
+/// Overshoot past the predicted crossing of a table shell at which a step
+/// is ended, as a fraction of the time to the crossing, per √rtol (see
+/// `Flight::next_kink`): the step's error from straddling the kink by δ
+/// grows as δ², so δ ∝ √rtol keeps it in proportion to the tolerance
+/// (1e-3 of the way at rtol 1e-8). Smaller makes a quadratic prediction
+/// that falls short of the boundary, and a sliver step, more likely.
+const KINK_OVERSHOOT_PER_SQRT_RTOL: f64 = 10.0;
 /// |cos φ|, |cos γ| and v̄ below which the state is singular (MODEL.md §8):
 /// within ~0.00006° of the pole or of vertical flight, or below ~4 mm/s.
 const SINGULAR: f64 = 1e-6;
@@ -229,6 +233,8 @@ struct Flight<'a> {
     periapsis_altitude_m: Option<f64>,
     /// Radii (canonical) of the kinks of the density model, ascending.
     kinks: Vec<f64>,
+    /// Fraction of the time to a kink by which a step ends past it.
+    kink_overshoot: f64,
     x0: [f64; N],
 }
 
@@ -304,6 +310,7 @@ impl<'a> Flight<'a> {
                 crate::atmosphere::Atmosphere::Table(t) => t.altitudes_m().iter().map(|h| (radius + h) / length).collect(),
                 _ => Vec::new(),
             },
+            kink_overshoot: KINK_OVERSHOOT_PER_SQRT_RTOL * sim.rtol.sqrt(),
             x0,
             system,
         };
@@ -318,14 +325,24 @@ impl<'a> Flight<'a> {
     fn run(&mut self) -> Result<(), SimulationError> {
         while self.termination.is_none() {
             let mut t_stop = self.stops.get(self.next_stop).copied().unwrap_or(self.t_end).min(self.t_end);
-            if let Some(t_kink) = self.next_kink() {
-                t_stop = t_stop.min(t_kink);
+            let kink = self.next_kink().filter(|&t_kink| t_kink < t_stop);
+            if let Some(t_kink) = kink {
+                t_stop = t_kink;
             }
+            let proposal = self.integ.step_size().abs();
             let x_before = *self.integ.x();
             if let Err(source) = self.integ.step(&mut self.system, t_stop) {
                 let t = self.integ.t();
                 check_singular(self.system.dynamics, t, &x_before)?;
                 return Err(integrator_error(self.system.dynamics, t, &x_before, source));
+            }
+            if kink.is_some() && self.integ.t() == t_stop {
+                // The step ended just past a shell boundary; its error
+                // estimate is dominated by the stages beyond the kink (an
+                // O(h·δ) term, δ the overshoot), not by the smooth flow in
+                // the next shell, which supports the step proposed before.
+                let h = self.integ.step_size().abs().max(proposal);
+                self.integ.propose_step_size(h).expect("a positive step");
             }
             self.after_step()?;
             let t = self.integ.t();
@@ -354,27 +371,38 @@ impl<'a> Flight<'a> {
     /// cross one. The log-linear density has a kink at every shell
     /// boundary (MODEL.md §4); a step that straddles a kink has a large
     /// error estimate and is usually rejected. Ending the step a hair past
-    /// the predicted crossing (linear prediction from ṙ, 0.1 % beyond it)
-    /// leaves the kink within δ ≈ 1e-3 h of a step end, where its effect on
-    /// the local error (∝ δ²) is negligible, and costs one shortened step
-    /// instead of a rejected one. A mispredicted crossing is harmless: the
-    /// step simply straddles the kink as it would have anyway.
+    /// the predicted crossing (by a fraction ∝ √rtol of the way, 0.1 % at
+    /// rtol 1e-8) leaves the kink that close to a step end, and costs one
+    /// shortened step instead of a rejected one. `run` then restores the
+    /// step proposed before the kink (see there).
+    ///
+    /// The crossing is predicted from the quadratic r(t) ≈ r + ṙ s + ½ r̈ s²
+    /// (r̈ = v̇ sin γ + v γ̇ cos γ from the FSAL derivative), for the shells
+    /// below and above: a linear prediction undershoots by O(r̈ s²/ṙ), which
+    /// leaves a sliver step before the kink, and cannot see a boundary
+    /// reached after the turn at the minimum altitude. A mispredicted
+    /// crossing is harmless: the step then straddles the kink as it would
+    /// have anyway.
     fn next_kink(&self) -> Option<f64> {
         if self.kinks.is_empty() {
             return None;
         }
         let (t, x, dx) = (self.integ.t(), self.integ.x(), self.integ.dx());
         let (r, rdot) = (x[R], dx[R]);
+        let (sin_g, cos_g) = crate::math::sin_cos(x[GAMMA]);
+        let rddot = dx[V] * sin_g + x[V] * cos_g * dx[GAMMA];
         let h = self.integ.step_size().abs();
-        // Next boundary strictly ahead in the direction of motion (a step
-        // that starts on a boundary looks for the following one).
-        let boundary = if rdot > 0.0 {
-            self.kinks.get(self.kinks.partition_point(|&k| k <= r))?
-        } else {
-            self.kinks.get(self.kinks.partition_point(|&k| k < r).checked_sub(1)?)?
-        };
-        let dt = (boundary - r) / rdot;
-        (dt > 0.0 && dt < h).then_some(t + dt * KINK_OVERSHOOT)
+        // The boundaries strictly below and above (a step that starts on a
+        // boundary looks for the neighbouring ones).
+        let above = self.kinks.partition_point(|&k| k <= r);
+        let below = self.kinks.partition_point(|&k| k < r).checked_sub(1);
+        let first = |boundary: f64| first_positive_root(0.5 * rddot, rdot, r - boundary);
+        let dt = [below.map(|i| self.kinks[i]), self.kinks.get(above).copied()]
+            .into_iter()
+            .flatten()
+            .filter_map(first)
+            .fold(f64::INFINITY, f64::min);
+        (dt < h).then_some(t + dt * (1.0 + self.kink_overshoot))
     }
 
     /// Events, outputs and extremes of the step just accepted.
@@ -577,6 +605,22 @@ fn periodic_command(system: &mut System<'_>, t: f64, x: &[f64; N], held: &Comman
         inertial_speed_m_s: (vel[0] * vel[0] + vel[1] * vel[1] + vel[2] * vel[2]).sqrt() * s.speed_m_s,
     };
     system.guidance.command(&GuidanceInput { time_s: t * system.time_s, state: &state, derived: Some(&derived) })
+}
+
+/// The smallest positive root of a s² + b s + c (None if there is none),
+/// by the cancellation-free form of the quadratic formula.
+fn first_positive_root(a: f64, b: f64, c: f64) -> Option<f64> {
+    let positive = |s: f64| (s > 0.0 && s.is_finite()).then_some(s);
+    if a == 0.0 {
+        return positive(-c / b);
+    }
+    let disc = b * b - 4.0 * a * c;
+    if disc < 0.0 {
+        return None;
+    }
+    let q = -0.5 * (b + disc.sqrt().copysign(b));
+    let roots = [positive(q / a), positive(c / q)];
+    roots.into_iter().flatten().reduce(f64::min)
 }
 
 /// The `what` of [`SimulationError::Singular`] at a pole.
