@@ -166,6 +166,21 @@ pub struct Forces {
     pub mass_rate: f64,
 }
 
+impl Forces {
+    /// Magnitude of the non-gravitational acceleration (canonical; × g₀R/V²
+    /// is the g-load): one formula for the right-hand side's forces and for
+    /// [`Dynamics::load`], so that both give the same bits.
+    #[inline]
+    pub fn load(&self) -> f64 {
+        Self::magnitude(self.a_s, self.a_n, self.a_w)
+    }
+
+    #[inline]
+    pub(crate) fn magnitude(a_s: f64, a_n: f64, a_w: f64) -> f64 {
+        (a_s * a_s + a_n * a_n + a_w * a_w).sqrt()
+    }
+}
+
 /// The part of [`Forces`] that does not depend on the bank or on gravity.
 #[derive(Debug, Clone, Copy)]
 struct Aero {
@@ -192,8 +207,11 @@ pub struct Dynamics {
     atmosphere: Atmosphere,
     aerodynamics: Aerodynamics,
     heating: Heating,
-    /// Ā = ρ_ref A R / M.
-    area: f64,
+    /// ½ A R / M: the drag and lift accelerations are this × ρ v̄² / m̄ × C
+    /// (½ ρ̄ v̄² Ā C / m̄ with Ā = ρ_ref A R / M, MODEL.md §5, and ρ̄ = ρ/ρ_ref).
+    half_area: f64,
+    /// 1/ρ_ref, m³/kg.
+    inv_reference_density: f64,
     /// g₀ R / V²: converts T/(M g₀) to canonical acceleration.
     g0: f64,
     /// Exhaust speed g₀ Isp / V.
@@ -247,7 +265,8 @@ impl Dynamics {
             atmosphere,
             aerodynamics: vehicle.aerodynamics.clone(),
             heating,
-            area: density_kg_m3 * vehicle.area_m2 * length_m / mass_kg,
+            half_area: 0.5 * vehicle.area_m2 * length_m / mass_kg,
+            inv_reference_density: 1.0 / density_kg_m3,
             g0: STANDARD_GRAVITY_M_S2 * length_m / (speed_m_s * speed_m_s),
             exhaust_speed: STANDARD_GRAVITY_M_S2 * vehicle.isp_s / speed_m_s,
             shell_hint: std::cell::Cell::new(0),
@@ -373,15 +392,18 @@ impl Dynamics {
         let command = &controls.command;
         let (v, m) = (x[V], x[MASS]);
         let altitude_m = self.altitude_m(x);
+        // v̄²/m̄ does not wait for the density (the divisions here and in
+        // the right-hand side run while the table lookup and its exp do).
+        let v2_m = v * v / m;
         let density_kg_m3 = self.atmosphere.density_hinted(altitude_m, &self.shell_hint);
-        let rho = density_kg_m3 / self.scales.density_kg_m3;
+        let rho = density_kg_m3 * self.inv_reference_density;
         // Mach only for the aerodynamic tables (the hot path skips it otherwise).
         let mach = match self.mach {
             Some(_) => self.mach(altitude_m, v * self.scales.speed_m_s),
             None => None,
         };
         let (cl, cd) = self.aerodynamics.coefficients(command.alpha_rad, mach);
-        let k = 0.5 * rho * v * v * self.area / m;
+        let k = density_kg_m3 * self.half_area * v2_m;
         let (lift, drag) = (k * cl, k * cd);
         // T/(M g₀) → canonical acceleration T/m: × g₀R/V² / m̄ (MODEL.md §5).
         let thrust_per_mass = command.thrust_n / (self.scales.mass_kg * STANDARD_GRAVITY_M_S2);
@@ -409,7 +431,7 @@ impl Dynamics {
     /// The heat-rate integrand at `x` alone (canonical), for peak searches.
     #[inline]
     pub fn heat_rate(&self, x: &[f64; N]) -> f64 {
-        let rho = self.atmosphere.density_hinted(self.altitude_m(x), &self.shell_hint) / self.scales.density_kg_m3;
+        let rho = self.atmosphere.density_hinted(self.altitude_m(x), &self.shell_hint) * self.inv_reference_density;
         self.heat_integrand(rho, x[V])
     }
 
@@ -418,7 +440,7 @@ impl Dynamics {
     #[inline]
     pub fn load(&self, x: &[f64; N], controls: &Controls) -> f64 {
         let a = self.aero(x, controls);
-        (a.a_s * a.a_s + a.up * a.up).sqrt()
+        Forces::magnitude(a.a_s, a.up * controls.cos_bank, a.up * controls.sin_bank)
     }
 
     /// The right-hand side dx/dt̄ (MODEL.md §2 in canonical form, §5).
@@ -431,6 +453,14 @@ impl Dynamics {
     /// or constant command is reused across evaluations).
     #[inline]
     pub fn rhs_with(&self, x: &[f64; N], controls: &Controls, dx: &mut [f64; N]) {
+        self.rhs_forces(x, controls, dx);
+    }
+
+    /// [`Dynamics::rhs_with`], also returning the forces it computed on the
+    /// way (the driver keeps those of the last evaluation: at a step end it
+    /// is the FSAL one, at the new state).
+    #[inline]
+    pub fn rhs_forces(&self, x: &[f64; N], controls: &Controls, dx: &mut [f64; N]) -> Forces {
         let (r, phi, v, psi, gamma) = (x[R], x[LAT], x[V], x[PSI], x[GAMMA]);
         let (sin_phi, cos_phi) = sin_cos(phi);
         let f = self.forces_with(x, controls, sin_phi, cos_phi);
@@ -453,6 +483,7 @@ impl Dynamics {
             + w * w * r * cos_phi * (cos_g * cos_phi + sin_g * sin_phi * sin_psi) / v;
         dx[MASS] = f.mass_rate;
         dx[HEAT] = f.heat_rate;
+        f
     }
 
     /// Position and inertial velocity in planet-fixed Cartesian axes at the

@@ -19,4 +19,7 @@ impl Guidance for ConstantGuidance {
     fn command(&mut self, _input: &GuidanceInput<'_>) -> Command {
         self.0
     }
+    fn constant(&self) -> Option<Command> {
+        Some(self.0)
+    }
 }

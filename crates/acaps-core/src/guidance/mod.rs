@@ -108,4 +108,10 @@ pub trait Guidance: Send {
     fn breakpoints_s(&self) -> &[f64] {
         &[]
     }
+    /// The command, if the law gives the same one for every input (a
+    /// constant law): the simulator then uses it without calling the law
+    /// at each evaluation of the equations.
+    fn constant(&self) -> Option<Command> {
+        None
+    }
 }

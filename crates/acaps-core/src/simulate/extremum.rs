@@ -71,11 +71,10 @@ pub(crate) fn maximise(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, tol: f64) 
 /// Each accepted step reports its end value; when the end-point values show
 /// a discrete local maximum at the previous step end (rising then falling),
 /// the continuous maximum lies in one of the two steps around it and is
-/// located by [`maximise`] on their dense output.
+/// located by [`maximise`] on their dense output. The caller keeps the
+/// previous step's dense output (one copy for all the trackers).
 #[derive(Debug, Clone)]
-pub(crate) struct PeakTracker<const N: usize> {
-    /// The previous step's dense output.
-    previous: Option<DenseSegment<N>>,
+pub(crate) struct PeakTracker {
     /// Values at the ends of the step before the previous one and of the previous one.
     f_before: f64,
     f_last: f64,
@@ -83,17 +82,24 @@ pub(crate) struct PeakTracker<const N: usize> {
     pub best: (f64, f64),
 }
 
-impl<const N: usize> PeakTracker<N> {
+impl PeakTracker {
     pub fn new(t0: f64, f0: f64) -> Self {
-        Self { previous: None, f_before: f64::NEG_INFINITY, f_last: f0, best: (t0, f0) }
+        Self { f_before: f64::NEG_INFINITY, f_last: f0, best: (t0, f0) }
     }
 
     /// Reports the step `segment` (possibly cut at `t_end` by a terminal
-    /// event) whose end value is `f_end`; `f` evaluates the output from a
-    /// time and a state.
-    pub fn push(&mut self, segment: DenseSegment<N>, t_end: f64, f_end: f64, t_tol: f64, mut f: impl FnMut(f64, &[f64; N]) -> f64) {
+    /// event) whose end value is `f_end`, after the step `previous` (None
+    /// for the first); `f` evaluates the output from a time and a state.
+    pub fn push<const N: usize>(
+        &mut self,
+        previous: Option<&DenseSegment<N>>,
+        segment: &DenseSegment<N>,
+        t_end: f64,
+        f_end: f64,
+        t_tol: f64,
+        mut f: impl FnMut(f64, &[f64; N]) -> f64,
+    ) {
         if self.f_last >= self.f_before && self.f_last > f_end {
-            let previous = self.previous;
             let start = previous.map_or(segment.t_start(), |p| p.t_start());
             let eval = |t: f64| {
                 let x = match previous {
@@ -112,7 +118,6 @@ impl<const N: usize> PeakTracker<N> {
         }
         self.f_before = self.f_last;
         self.f_last = f_end;
-        self.previous = Some(segment);
     }
 }
 

@@ -22,11 +22,11 @@ use std::time::Instant;
 use thiserror::Error;
 
 use crate::design::orbit::{self, OrbitAfterExit, OrbitSample};
-use crate::dynamics::{Controls, Dynamics, GAMMA, LAT, N, R, V};
+use crate::dynamics::{Controls, Dynamics, Forces, GAMMA, LAT, N, R, V};
 use crate::guidance::{
     Command, ConstantGuidance, Guidance, GuidanceDerived, GuidanceInput, GuidanceRate, ScheduledGuidance,
 };
-use crate::integrator::{find_root, Dopri5, IntegratorError, OdeSystem, Options};
+use crate::integrator::{find_root, DenseSegment, Dopri5, IntegratorError, OdeSystem, Options};
 use crate::mission::{GuidanceSpec, Mission, MissionError};
 use crate::STANDARD_GRAVITY_M_S2;
 use extremum::PeakTracker;
@@ -155,13 +155,20 @@ pub fn simulate_with_guidance(
 struct System<'a> {
     dynamics: &'a Dynamics,
     guidance: &'a mut dyn Guidance,
-    /// The held command of a periodic law (None for continuous laws).
+    /// The command in force when it does not depend on the state: a
+    /// periodic law's held command, or a constant law's (None: the law is
+    /// called at each evaluation).
     held: Option<Command>,
     /// Canonical time unit, s.
     time_s: f64,
     /// The last command with its trigonometry, reused while it is unchanged
     /// (always, for constant and held commands).
     controls: Controls,
+    /// The state of the last evaluation and its non-gravitational
+    /// acceleration (a_s, a_n, a_w): at a step end the last evaluation is
+    /// the FSAL one at the new state, so its g-load needs no new evaluation.
+    last_x: [f64; N],
+    last_accel: [f64; 3],
 }
 
 impl System<'_> {
@@ -185,7 +192,25 @@ impl OdeSystem<N> for System<'_> {
         if command != self.controls.command {
             self.controls = Controls::new(command);
         }
-        self.dynamics.rhs_with(x, &self.controls, dx);
+        let f = self.dynamics.rhs_forces(x, &self.controls, dx);
+        self.last_x = *x;
+        self.last_accel = [f.a_s, f.a_n, f.a_w];
+    }
+}
+
+impl System<'_> {
+    /// The g-load integrand (canonical |a|) at (t, x): from the last
+    /// evaluation when it was at exactly this state, else evaluated.
+    fn load(&mut self, t: f64, x: &[f64; N]) -> f64 {
+        if *x == self.last_x {
+            let [a_s, a_n, a_w] = self.last_accel;
+            return Forces::magnitude(a_s, a_n, a_w);
+        }
+        let c = self.command(t, x);
+        if c != self.controls.command {
+            self.controls = Controls::new(c);
+        }
+        self.dynamics.load(x, &self.controls)
     }
 }
 
@@ -224,8 +249,10 @@ struct Flight<'a> {
     r_table_bottom: Option<f64>,
     samples: Vec<Sample>,
     min_altitude: (f64, f64),
-    heat: PeakTracker<N>,
-    g_load: PeakTracker<N>,
+    heat: PeakTracker,
+    g_load: PeakTracker,
+    /// The dense output of the step before the last (for the peak trackers).
+    previous_segment: Option<DenseSegment<N>>,
     termination: Option<Termination>,
     final_tx: Option<(f64, [f64; N])>,
     /// The time limit, s (reported exactly, not through t̄·τ).
@@ -264,9 +291,19 @@ impl<'a> Flight<'a> {
             GuidanceRate::Periodic { period_s } => Some(period_s),
             GuidanceRate::Continuous => None,
         };
-        let mut system = System { dynamics, guidance, held: None, time_s: tau, controls: Controls::new(Command::default()) };
+        let mut system = System {
+            dynamics,
+            guidance,
+            held: None,
+            time_s: tau,
+            controls: Controls::new(Command::default()),
+            last_x: [f64::NAN; N],
+            last_accel: [0.0; 3],
+        };
         if periodic.is_some() {
             system.held = Some(periodic_command(&mut system, 0.0, &x0, &Command::default()));
+        } else {
+            system.held = system.guidance.constant();
         }
         // atol = rtol on every component: the canonical state is O(1).
         let mut options_i = Options::uniform(sim.rtol, sim.rtol);
@@ -301,7 +338,8 @@ impl<'a> Flight<'a> {
             // The trackers work in canonical units (heat-rate integrand
             // ρ̄^N v̄^M and acceleration in V²/R), like their `push` values.
             heat: PeakTracker::new(0.0, f0.heat_rate),
-            g_load: PeakTracker::new(0.0, (f0.a_s * f0.a_s + f0.a_n * f0.a_n + f0.a_w * f0.a_w).sqrt()),
+            g_load: PeakTracker::new(0.0, f0.load()),
+            previous_segment: None,
             termination: None,
             final_tx: None,
             duration_s: sim.duration_s,
@@ -478,21 +516,16 @@ impl<'a> Flight<'a> {
         }
 
         // Peaks of heat rate and g-load.
-        let system = &mut self.system;
         let heat = |_t: f64, x: &[f64; N]| -> f64 { dynamics.heat_rate(x) };
         // At an uncut step end the FSAL derivative already holds the
         // heat-rate integrand there (dQ̄/dt̄ = ρ̄^N v̄^M, MODEL.md §6).
         let f_end = if cut.is_none() { self.integ.dx()[crate::dynamics::HEAT] } else { heat(t_cut, &x_cut) };
-        self.heat.push(seg, t_cut, f_end, PEAK_T_TOL, heat);
-        let mut g = |t: f64, x: &[f64; N]| -> f64 {
-            let c = system.command(t, x);
-            if c != system.controls.command {
-                system.controls = Controls::new(c);
-            }
-            dynamics.load(x, &system.controls)
-        };
-        let g_end = g(t_cut, &x_cut);
-        self.g_load.push(seg, t_cut, g_end, PEAK_T_TOL, g);
+        let previous = self.previous_segment.as_ref();
+        self.heat.push(previous, &seg, t_cut, f_end, PEAK_T_TOL, heat);
+        let system = &mut self.system;
+        let g_end = system.load(t_cut, &x_cut);
+        self.g_load.push(previous, &seg, t_cut, g_end, PEAK_T_TOL, |t, x| system.load(t, x));
+        self.previous_segment = Some(seg);
 
         if let Some((t, reason)) = cut {
             self.termination = Some(reason);
@@ -600,7 +633,7 @@ fn periodic_command(system: &mut System<'_>, t: f64, x: &[f64; N], held: &Comman
     let derived = GuidanceDerived {
         density_kg_m3: f.density_kg_m3,
         dynamic_pressure_pa: 0.5 * f.density_kg_m3 * state.speed_m_s * state.speed_m_s,
-        g_load: (f.a_s * f.a_s + f.a_n * f.a_n + f.a_w * f.a_w).sqrt() * s.acceleration_m_s2() / STANDARD_GRAVITY_M_S2,
+        g_load: f.load() * s.acceleration_m_s2() / STANDARD_GRAVITY_M_S2,
         heat_rate_w_m2: f.heat_rate * s.heat_rate_w_m2,
         inertial_speed_m_s: (vel[0] * vel[0] + vel[1] * vel[1] + vel[2] * vel[2]).sqrt() * s.speed_m_s,
     };
@@ -628,6 +661,11 @@ pub const SINGULAR_POLE: &str = "at a pole";
 
 /// An error if `x` is at a singularity of the equations (MODEL.md §8).
 fn check_singular(dynamics: &Dynamics, t: f64, x: &[f64; N]) -> Result<(), SimulationError> {
+    // |cos| ≥ cos 1.5 = 0.07 for |angle| ≤ 1.5 rad: no trigonometry for
+    // the latitudes and flight-path angles of nearly every state.
+    if x[LAT].abs() <= 1.5 && x[GAMMA].abs() <= 1.5 && x[V].abs() >= SINGULAR {
+        return Ok(());
+    }
     let what = if crate::math::sin_cos(x[LAT]).1.abs() < SINGULAR {
         SINGULAR_POLE
     } else if crate::math::sin_cos(x[GAMMA]).1.abs() < SINGULAR {
