@@ -5,7 +5,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use acaps_core::design::corridor::{BankCorridor, Bound, BoundTrajectory};
-use acaps_core::design::{corridor, CorridorLimits};
+use acaps_core::design::{corridor_with_options, CorridorLimits, DesignOptions};
 use clap::Args;
 use serde_json::{json, Value};
 
@@ -85,7 +85,9 @@ pub fn run(args: &CorridorArgs) -> Result<(), String> {
         target_apoapsis_altitude_m: args.target_apoapsis_altitude_m,
         ..args.limits.limits()
     };
-    let c = corridor(&mission, &limits).map_err(|e| e.to_string())?;
+    // The bounds are re-flown with samples only for the CSV.
+    let options = DesignOptions { bound_trajectories: args.csv.is_some() };
+    let c = corridor_with_options(&mission, &limits, &options).map_err(|e| e.to_string())?;
     if let Some(path) = &args.csv {
         write_trajectories(path, &c.trajectories)?;
     }

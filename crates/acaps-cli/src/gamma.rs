@@ -4,7 +4,7 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use acaps_core::design::gamma::GammaBank;
-use acaps_core::design::{gamma, ApoapsisWindow, GammaResult};
+use acaps_core::design::{gamma_with_options, ApoapsisWindow, DesignOptions, GammaResult};
 use clap::Args;
 use serde_json::json;
 
@@ -40,7 +40,9 @@ pub fn run(args: &GammaArgs) -> Result<(), String> {
     let mission = load(&args.mission, &args.overrides)?;
     let window = ApoapsisWindow { min_m: args.apoapsis_window_m.0, max_m: args.apoapsis_window_m.1 };
     let limits = args.limits.limits();
-    let g = gamma(&mission, window, &limits).map_err(|e| e.to_string())?;
+    // The range ends are re-flown with samples only for the CSV.
+    let options = DesignOptions { bound_trajectories: args.csv.is_some() };
+    let g = gamma_with_options(&mission, window, &limits, &options).map_err(|e| e.to_string())?;
     if let Some(path) = &args.csv {
         write_trajectories(path, &g.trajectories)?;
     }

@@ -7,7 +7,7 @@ use std::path::Path;
 
 use acaps_core::design::corridor::{BankCorridor, Bound};
 use acaps_core::design::orbit::ConicType;
-use acaps_core::design::{corridor, Bank, Binding, CorridorLimits, DesignError, NoCorridor};
+use acaps_core::design::{corridor, corridor_with_options, Bank, Binding, CorridorLimits, DesignError, DesignOptions, NoCorridor};
 use acaps_core::guidance::Command;
 use acaps_core::mission::{GuidanceSpec, Mission};
 use acaps_core::simulate::{simulate_with_options, SimulateOptions, Summary, Termination};
@@ -170,6 +170,28 @@ fn trajectories_are_counted_and_returned() {
         // The first sample is the entry state, through canonical units and back.
         assert!((t.trajectory.samples[0].flight_path_angle_deg - t.flight_path_angle_deg).abs() < 1e-12);
     }
+}
+
+/// Without the bounds' trajectories the search is the same search: the
+/// same bounds and target results bit for bit, the same flights less the
+/// re-flights, and no trajectories. (Sampling does not change a flight: the
+/// samples come from the dense output, so the step sequence is the same.)
+#[test]
+fn an_angles_only_search_gives_the_same_corridor() {
+    let m = mars2007();
+    let l = CorridorLimits { target_apoapsis_altitude_m: Some(400e3), ..CorridorLimits::default() };
+    let full = corridor(&m, &l).expect("corridor");
+    let fast = corridor_with_options(&m, &l, &DesignOptions { bound_trajectories: false }).expect("corridor");
+    assert!(fast.trajectories.is_empty());
+    assert_eq!((fast.lift_up, fast.lift_down), (full.lift_up, full.lift_down));
+    assert_eq!((fast.corridor, fast.no_corridor), (full.corridor, full.no_corridor));
+    assert_eq!(fast.target_apoapsis, full.target_apoapsis);
+    assert_eq!(fast.trajectories_flown, full.trajectories_flown - full.trajectories.len());
+    // The sampled re-flight of the target angle has the summary its probe had.
+    let t = full.target_apoapsis.and_then(|t| t.lift_up).expect("lift-up target");
+    let flown = &full.trajectories.iter().find(|b| b.name == "lift_up_target").expect("target trajectory").trajectory.summary;
+    assert_eq!(flown.orbit.and_then(|o| o.apoapsis_altitude_m), t.apoapsis_altitude_m);
+    assert_eq!((flown.max_heat_rate_w_cm2, flown.max_g_load), (t.max_heat_rate_w_cm2, t.max_g_load));
 }
 
 #[test]

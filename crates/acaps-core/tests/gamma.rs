@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use acaps_core::design::gamma::GammaMiss;
-use acaps_core::design::{gamma, ApoapsisWindow, Bank, Binding, CorridorLimits, DesignError};
+use acaps_core::design::{gamma, gamma_with_options, ApoapsisWindow, Bank, Binding, CorridorLimits, DesignError, DesignOptions};
 use acaps_core::guidance::Command;
 use acaps_core::mission::{GuidanceSpec, Mission};
 use acaps_core::simulate::{simulate_with_options, SimulateOptions, Summary, Termination};
@@ -104,6 +104,18 @@ fn trajectories_are_counted_and_returned() {
     assert_eq!(g.trajectories_flown, g.lift_up.trajectories_flown + g.lift_down.trajectories_flown + g.trajectories.len());
     let names: Vec<&str> = g.trajectories.iter().map(|t| t.name.as_str()).collect();
     assert_eq!(names, ["lift_up_steep", "lift_up_shallow", "lift_down_steep", "lift_down_shallow"]);
+}
+
+/// Without the ends' trajectories: the same ranges bit for bit, the same
+/// flights less the re-flights, no trajectories.
+#[test]
+fn an_angles_only_search_gives_the_same_ranges() {
+    let m = mars2007();
+    let full = gamma(&m, WINDOW, &CorridorLimits::default()).expect("gamma");
+    let fast = gamma_with_options(&m, WINDOW, &CorridorLimits::default(), &DesignOptions { bound_trajectories: false }).expect("gamma");
+    assert!(fast.trajectories.is_empty());
+    assert_eq!((fast.lift_up, fast.lift_down), (full.lift_up, full.lift_down));
+    assert_eq!(fast.trajectories_flown, full.trajectories_flown - full.trajectories.len());
 }
 
 #[test]

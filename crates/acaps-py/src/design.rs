@@ -9,7 +9,7 @@ use acaps_core::design::corridor::{
 };
 use acaps_core::design::gamma::GammaBank;
 use acaps_core::design::{
-    corridor as core_corridor, gamma as core_gamma, ApoapsisWindow, Bank, Corridor, CorridorLimits,
+    corridor_with_options as core_corridor, gamma_with_options as core_gamma, ApoapsisWindow, DesignOptions, Bank, Corridor, CorridorLimits,
     GammaResult,
 };
 use pyo3::prelude::*;
@@ -544,8 +544,11 @@ fn limits_from(
 ///
 /// Raises `acaps.DesignError` for bad limits or a bound outside the search
 /// interval, `acaps.SimulationError` if a flight fails.
+///
+/// `trajectories=False` skips the sampled re-flights of the bounds (the
+/// result's `trajectories` is then empty): the angles alone, faster.
 #[pyfunction]
-#[pyo3(signature = (mission, *, max_heat_rate_w_cm2=None, max_g_load=None, min_apoapsis_altitude_m=None, target_apoapsis_altitude_m=None, tolerance_deg=None, search_interval_deg=None))]
+#[pyo3(signature = (mission, *, max_heat_rate_w_cm2=None, max_g_load=None, min_apoapsis_altitude_m=None, target_apoapsis_altitude_m=None, tolerance_deg=None, search_interval_deg=None, trajectories=true))]
 #[allow(clippy::too_many_arguments)] // the keyword arguments of the Python function
 pub fn corridor(
     py: Python<'_>,
@@ -556,6 +559,7 @@ pub fn corridor(
     target_apoapsis_altitude_m: Option<f64>,
     tolerance_deg: Option<f64>,
     search_interval_deg: Option<(f64, f64)>,
+    trajectories: bool,
 ) -> PyResult<PyCorridor> {
     let limits = limits_from(
         max_heat_rate_w_cm2,
@@ -568,7 +572,7 @@ pub fn corridor(
     let base = mission.get();
     let core = Arc::clone(&base.inner);
     let mut c = py
-        .detach(|| core_corridor(&core, &limits))
+        .detach(|| core_corridor(&core, &limits, &DesignOptions { bound_trajectories: trajectories }))
         .map_err(|e| py_errors::design_error(py, &e))?;
     let trajectories = trajectories_dict(py, base, std::mem::take(&mut c.trajectories))?;
     Ok(PyCorridor {
@@ -584,8 +588,10 @@ pub fn corridor(
 /// deg (None: the core's defaults, as `acaps gamma`). When the window cannot be hit (the apoapsis jumps across it), the
 /// result gives the closest bracketing angles and their apoapsides, as
 /// ACAPS did. Returns an `acaps.Gamma`; the GIL is released meanwhile.
+/// `trajectories=False` skips the sampled re-flights of the range ends.
 #[pyfunction]
-#[pyo3(signature = (mission, apoapsis_window_m, *, max_heat_rate_w_cm2=None, max_g_load=None, tolerance_deg=None, search_interval_deg=None))]
+#[pyo3(signature = (mission, apoapsis_window_m, *, max_heat_rate_w_cm2=None, max_g_load=None, tolerance_deg=None, search_interval_deg=None, trajectories=true))]
+#[allow(clippy::too_many_arguments)] // the keyword arguments of the Python function
 pub fn gamma(
     py: Python<'_>,
     mission: &Bound<'_, PyMission>,
@@ -594,6 +600,7 @@ pub fn gamma(
     max_g_load: Option<f64>,
     tolerance_deg: Option<f64>,
     search_interval_deg: Option<(f64, f64)>,
+    trajectories: bool,
 ) -> PyResult<PyGamma> {
     let limits = limits_from(max_heat_rate_w_cm2, max_g_load, None, None, tolerance_deg, search_interval_deg);
     let window = ApoapsisWindow {
@@ -603,7 +610,7 @@ pub fn gamma(
     let base = mission.get();
     let core = Arc::clone(&base.inner);
     let mut g = py
-        .detach(|| core_gamma(&core, window, &limits))
+        .detach(|| core_gamma(&core, window, &limits, &DesignOptions { bound_trajectories: trajectories }))
         .map_err(|e| py_errors::design_error(py, &e))?;
     let trajectories = trajectories_dict(py, base, std::mem::take(&mut g.trajectories))?;
     Ok(PyGamma {

@@ -23,7 +23,7 @@
 use std::fmt;
 use std::time::Instant;
 
-use crate::design::limits::{Bank, Binding, CorridorLimits, DesignError};
+use crate::design::limits::{Bank, Binding, CorridorLimits, DesignError, DesignOptions};
 use crate::design::search::{apoapsis_miss, capture_miss, Bracket, Feasibility, Flyer, Probe};
 use crate::mission::Mission;
 use crate::simulate::Trajectory;
@@ -169,7 +169,8 @@ pub struct Corridor {
     pub target_apoapsis: Option<TargetCorridor>,
     /// Every trajectory flown, the sampled re-flights of the bounds included.
     pub trajectories_flown: usize,
-    /// The bounds' trajectories with samples.
+    /// The bounds' trajectories with samples (empty when
+    /// [`DesignOptions::bound_trajectories`] is off).
     pub trajectories: Vec<BoundTrajectory>,
     /// Wall-clock time of the whole call, s.
     pub wall_time_s: f64,
@@ -188,6 +189,20 @@ pub struct Corridor {
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn corridor(mission: &Mission, limits: &CorridorLimits) -> Result<Corridor, DesignError> {
+    corridor_with_options(mission, limits, &DesignOptions::default())
+}
+
+/// [`corridor`], returning the bounds' trajectories only if `options` ask.
+///
+/// ```no_run
+/// use acaps_core::design::{corridor_with_options, CorridorLimits, DesignOptions};
+/// let mission = acaps_core::mission::Mission::from_file("missions/mars2007.toml")?;
+/// let angles_only = DesignOptions { bound_trajectories: false };
+/// let c = corridor_with_options(&mission, &CorridorLimits::default(), &angles_only)?;
+/// assert!(c.trajectories.is_empty());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn corridor_with_options(mission: &Mission, limits: &CorridorLimits, options: &DesignOptions) -> Result<Corridor, DesignError> {
     let started = Instant::now();
     limits.validate()?;
     let feasibility = Feasibility {
@@ -234,9 +249,24 @@ pub fn corridor(mission: &Mission, limits: &CorridorLimits) -> Result<Corridor, 
         }
     });
 
+    // The target angles' apoapsides and peaks, from their (cached) flights.
+    if let Some(t) = &mut target_apoapsis {
+        for (flyer, slot) in flyers.iter_mut().zip([&mut t.lift_up, &mut t.lift_down]) {
+            if let Some(b) = slot.as_mut() {
+                let p = flyer.probe(b.flight_path_angle_deg)?;
+                b.apoapsis_altitude_m = p.apoapsis_altitude_m;
+                b.max_heat_rate_w_cm2 = p.max_heat_rate_w_cm2;
+                b.max_g_load = p.max_g_load;
+            }
+        }
+        t.within_limits = [t.lift_up, t.lift_down].iter().all(|b| {
+            b.is_some_and(|b| b.max_heat_rate_w_cm2 <= limits.max_heat_rate_w_cm2 && b.max_g_load <= limits.max_g_load)
+        });
+    }
+
     // The bounds' trajectories, with samples, for plots.
     let mut trajectories = Vec::new();
-    for (i, flyer) in flyers.iter_mut().enumerate() {
+    for (i, flyer) in flyers.iter_mut().enumerate().filter(|_| options.bound_trajectories) {
         let b = &banks[i];
         let named = [
             ("upper_dynamic", b.upper_dynamic.map(|b| b.flight_path_angle_deg)),
@@ -253,20 +283,6 @@ pub fn corridor(mission: &Mission, limits: &CorridorLimits) -> Result<Corridor, 
                 });
             }
         }
-    }
-    // The target angles' apoapsides and peaks, from their flights.
-    if let Some(t) = &mut target_apoapsis {
-        for (slot, key) in [(&mut t.lift_up, "lift_up_target"), (&mut t.lift_down, "lift_down_target")] {
-            if let (Some(b), Some(tr)) = (slot.as_mut(), trajectories.iter().find(|t| t.name == key)) {
-                let s = &tr.trajectory.summary;
-                b.apoapsis_altitude_m = s.orbit.and_then(|o| o.apoapsis_altitude_m);
-                b.max_heat_rate_w_cm2 = s.max_heat_rate_w_cm2;
-                b.max_g_load = s.max_g_load;
-            }
-        }
-        t.within_limits = [t.lift_up, t.lift_down].iter().all(|b| {
-            b.is_some_and(|b| b.max_heat_rate_w_cm2 <= limits.max_heat_rate_w_cm2 && b.max_g_load <= limits.max_g_load)
-        });
     }
     Ok(Corridor {
         limits: *limits,

@@ -16,7 +16,7 @@ use std::fmt;
 use std::time::Instant;
 
 use crate::design::corridor::{ends, not_bracketed, BoundTrajectory};
-use crate::design::limits::{Bank, Binding, CorridorLimits, DesignError};
+use crate::design::limits::{Bank, Binding, CorridorLimits, DesignError, DesignOptions};
 use crate::design::search::{apoapsis_miss, Feasibility, Flyer, Probe};
 use crate::mission::Mission;
 
@@ -104,7 +104,8 @@ pub struct GammaResult {
     /// Every trajectory flown, the sampled re-flights included.
     pub trajectories_flown: usize,
     /// The two ends' trajectories with samples (`lift_up_steep`,
-    /// `lift_up_shallow`, …), for plots.
+    /// `lift_up_shallow`, …), for plots (empty when
+    /// [`DesignOptions::bound_trajectories`] is off).
     pub trajectories: Vec<BoundTrajectory>,
     pub wall_time_s: f64,
 }
@@ -123,6 +124,16 @@ pub struct GammaResult {
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn gamma(mission: &Mission, window: ApoapsisWindow, limits: &CorridorLimits) -> Result<GammaResult, DesignError> {
+    gamma_with_options(mission, window, limits, &DesignOptions::default())
+}
+
+/// [`gamma`], returning the range ends' trajectories only if `options` ask.
+pub fn gamma_with_options(
+    mission: &Mission,
+    window: ApoapsisWindow,
+    limits: &CorridorLimits,
+    options: &DesignOptions,
+) -> Result<GammaResult, DesignError> {
     let started = Instant::now();
     window.validate()?;
     limits.validate()?;
@@ -139,7 +150,7 @@ pub fn gamma(mission: &Mission, window: ApoapsisWindow, limits: &CorridorLimits)
         banks.push(GammaBank { trajectories_flown: flyer.flown, ..b });
     }
     let mut trajectories = Vec::new();
-    for (flyer, b) in flyers.iter_mut().zip(&banks) {
+    for (flyer, b) in flyers.iter_mut().zip(&banks).filter(|_| options.bound_trajectories) {
         for (end, gamma) in ["steep", "shallow"].into_iter().zip(b.flight_path_angle_deg) {
             trajectories.push(BoundTrajectory {
                 name: format!("{}_{end}", flyer.bank().key()),

@@ -9,6 +9,30 @@ use thiserror::Error;
 
 use crate::simulate::SimulationError;
 
+/// What a design search returns besides its result.
+///
+/// ```
+/// use acaps_core::design::DesignOptions;
+/// // The default re-flies every bound with samples (for plots and CSV);
+/// // a sweep that needs only the angles turns that off.
+/// assert!(DesignOptions::default().bound_trajectories);
+/// let fast = DesignOptions { bound_trajectories: false };
+/// # let _ = fast;
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct DesignOptions {
+    /// Re-fly each bound (or range end) with output samples and the
+    /// post-exit orbit, returned as `trajectories`. Off: `trajectories` is
+    /// empty and nothing is flown beyond the search itself.
+    pub bound_trajectories: bool,
+}
+
+impl Default for DesignOptions {
+    fn default() -> Self {
+        Self { bound_trajectories: true }
+    }
+}
+
 /// Limits and search settings of [`corridor`](super::corridor::corridor)
 /// and [`gamma`](super::gamma::gamma).
 ///

@@ -9,6 +9,6 @@ pub mod gamma;
 pub mod limits;
 mod search;
 
-pub use corridor::{corridor, Corridor, CorridorRange, NoCorridor};
-pub use gamma::{gamma, ApoapsisWindow, GammaResult};
-pub use limits::{Bank, Binding, CorridorLimits, DesignError};
+pub use corridor::{corridor, corridor_with_options, Corridor, CorridorRange, NoCorridor};
+pub use gamma::{gamma, gamma_with_options, ApoapsisWindow, GammaResult};
+pub use limits::{Bank, Binding, CorridorLimits, DesignError, DesignOptions};

@@ -299,6 +299,7 @@ def corridor(
     target_apoapsis_altitude_m: Optional[float] = None,
     tolerance_deg: Optional[float] = None,  # 0.001°
     search_interval_deg: Optional[Tuple[float, float]] = None,  # the core's default interval
+    trajectories: bool = True,  # False: no sampled re-flights of the bounds (angles only)
 ) -> Corridor: ...
 def gamma(
     mission: Mission,
@@ -308,5 +309,6 @@ def gamma(
     max_g_load: Optional[float] = None,
     tolerance_deg: Optional[float] = None,
     search_interval_deg: Optional[Tuple[float, float]] = None,
+    trajectories: bool = True,  # False: no sampled re-flights of the range ends
 ) -> Gamma: ...
 def _mission_from_state(text: str, source_name: str, base_dir: _Path, source: Optional[_Path]) -> Mission: ...
