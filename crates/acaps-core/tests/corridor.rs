@@ -7,7 +7,7 @@ use std::path::Path;
 
 use acaps_core::design::corridor::{BankCorridor, Bound};
 use acaps_core::design::orbit::ConicType;
-use acaps_core::design::{corridor, corridor_with_options, Bank, Binding, CorridorLimits, DesignError, DesignOptions, NoCorridor};
+use acaps_core::design::{corridor, corridor_with_options, Bank, Corridor, Binding, CorridorLimits, DesignError, DesignOptions, NoCorridor};
 use acaps_core::guidance::Command;
 use acaps_core::mission::{GuidanceSpec, Mission};
 use acaps_core::simulate::{simulate_with_options, SimulateOptions, Summary, Termination};
@@ -192,6 +192,24 @@ fn an_angles_only_search_gives_the_same_corridor() {
     let flown = &full.trajectories.iter().find(|b| b.name == "lift_up_target").expect("target trajectory").trajectory.summary;
     assert_eq!(flown.orbit.and_then(|o| o.apoapsis_altitude_m), t.apoapsis_altitude_m);
     assert_eq!((flown.max_heat_rate_w_cm2, flown.max_g_load), (t.max_heat_rate_w_cm2, t.max_g_load));
+}
+
+/// The two banks' searches run on two threads when there are two: the
+/// result is the one-thread result, bit for bit (each search is
+/// deterministic and they share nothing). Compared without wall times
+/// (the bounds' trajectories too carry theirs, so they are left out).
+#[test]
+fn the_corridor_does_not_depend_on_the_threads() {
+    let m = mars2007();
+    let l = CorridorLimits { target_apoapsis_altitude_m: Some(400e3), ..CorridorLimits::default() };
+    let options = DesignOptions { bound_trajectories: false };
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        let c = pool.install(|| corridor_with_options(&m, &l, &options)).expect("corridor");
+        Corridor { wall_time_s: 0.0, ..c }
+    };
+    let (seq, par) = (run(1), run(2));
+    assert!(seq == par, "one thread: {:?}\ntwo threads: {:?}", seq.corridor, par.corridor);
 }
 
 #[test]

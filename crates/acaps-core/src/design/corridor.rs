@@ -24,7 +24,7 @@ use std::fmt;
 use std::time::Instant;
 
 use crate::design::limits::{Bank, Binding, CorridorLimits, DesignError, DesignOptions};
-use crate::design::search::{apoapsis_miss, capture_miss, Bracket, Feasibility, Flyer, Probe};
+use crate::design::search::{apoapsis_miss, both, capture_miss, Bracket, Feasibility, Flyer, Probe};
 use crate::mission::Mission;
 use crate::simulate::Trajectory;
 
@@ -212,18 +212,45 @@ pub fn corridor_with_options(mission: &Mission, limits: &CorridorLimits, options
         radius_m: mission.planet.radius_m,
     };
     let mut flyers = Bank::BOTH.map(|b| Flyer::new(mission, b));
-    let mut banks = Vec::with_capacity(2);
-    let mut targets = Vec::with_capacity(2);
-    for flyer in &mut flyers {
+    // One bank's bounds, its target angle (with the apoapsis and peaks of
+    // its cached flight) and, if asked, the sampled re-flights.
+    let one_bank = |flyer: &mut Flyer| -> Result<(BankCorridor, Option<TargetAngle>, Vec<BoundTrajectory>), DesignError> {
         let bank = bank_bounds(flyer, limits, &feasibility)?;
-        let target = match limits.target_apoapsis_altitude_m {
+        let mut target = match limits.target_apoapsis_altitude_m {
             Some(h) => target_angle(flyer, limits, h)?,
             None => None,
         };
-        banks.push(BankCorridor { trajectories_flown: flyer.flown, ..bank });
-        targets.push(target);
-    }
-    let [lift_up, lift_down] = [banks[0], banks[1]];
+        if let Some(t) = target.as_mut() {
+            let p = flyer.probe(t.flight_path_angle_deg)?;
+            t.apoapsis_altitude_m = p.apoapsis_altitude_m;
+            t.max_heat_rate_w_cm2 = p.max_heat_rate_w_cm2;
+            t.max_g_load = p.max_g_load;
+        }
+        let bank = BankCorridor { trajectories_flown: flyer.flown, ..bank };
+        let mut trajectories = Vec::new();
+        if options.bound_trajectories {
+            let named = [
+                ("upper_dynamic", bank.upper_dynamic.map(|b| b.flight_path_angle_deg)),
+                ("lower_dynamic", bank.lower_dynamic.map(|b| b.flight_path_angle_deg)),
+                ("target", target.map(|t| t.flight_path_angle_deg)),
+            ];
+            for (what, gamma) in named {
+                if let Some(gamma) = gamma {
+                    trajectories.push(BoundTrajectory {
+                        name: format!("{}_{what}", flyer.bank().key()),
+                        bank: flyer.bank(),
+                        flight_path_angle_deg: gamma,
+                        trajectory: flyer.trajectory(gamma)?,
+                    });
+                }
+            }
+        }
+        Ok((bank, target, trajectories))
+    };
+    let [up, down] = both(&mut flyers, one_bank);
+    let ((lift_up, target_up, mut trajectories), (lift_down, target_down, trajectories_down)) = (up?, down?);
+    trajectories.extend(trajectories_down);
+    let targets = [target_up, target_down];
     let (corridor, no_corridor) = match (lift_up.lower_dynamic, lift_down.lower_dynamic, lift_up.no_corridor, lift_down.no_corridor) {
         (_, _, Some(r), _) | (_, _, None, Some(r)) => (None, Some(r)),
         (Some(lu), Some(_), None, None) => {
@@ -249,40 +276,10 @@ pub fn corridor_with_options(mission: &Mission, limits: &CorridorLimits, options
         }
     });
 
-    // The target angles' apoapsides and peaks, from their (cached) flights.
     if let Some(t) = &mut target_apoapsis {
-        for (flyer, slot) in flyers.iter_mut().zip([&mut t.lift_up, &mut t.lift_down]) {
-            if let Some(b) = slot.as_mut() {
-                let p = flyer.probe(b.flight_path_angle_deg)?;
-                b.apoapsis_altitude_m = p.apoapsis_altitude_m;
-                b.max_heat_rate_w_cm2 = p.max_heat_rate_w_cm2;
-                b.max_g_load = p.max_g_load;
-            }
-        }
         t.within_limits = [t.lift_up, t.lift_down].iter().all(|b| {
             b.is_some_and(|b| b.max_heat_rate_w_cm2 <= limits.max_heat_rate_w_cm2 && b.max_g_load <= limits.max_g_load)
         });
-    }
-
-    // The bounds' trajectories, with samples, for plots.
-    let mut trajectories = Vec::new();
-    for (i, flyer) in flyers.iter_mut().enumerate().filter(|_| options.bound_trajectories) {
-        let b = &banks[i];
-        let named = [
-            ("upper_dynamic", b.upper_dynamic.map(|b| b.flight_path_angle_deg)),
-            ("lower_dynamic", b.lower_dynamic.map(|b| b.flight_path_angle_deg)),
-            ("target", targets[i].map(|t| t.flight_path_angle_deg)),
-        ];
-        for (what, gamma) in named {
-            if let Some(gamma) = gamma {
-                trajectories.push(BoundTrajectory {
-                    name: format!("{}_{what}", flyer.bank().key()),
-                    bank: flyer.bank(),
-                    flight_path_angle_deg: gamma,
-                    trajectory: flyer.trajectory(gamma)?,
-                });
-            }
-        }
     }
     Ok(Corridor {
         limits: *limits,

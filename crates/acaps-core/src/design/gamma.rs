@@ -17,7 +17,7 @@ use std::time::Instant;
 
 use crate::design::corridor::{ends, not_bracketed, BoundTrajectory};
 use crate::design::limits::{Bank, Binding, CorridorLimits, DesignError, DesignOptions};
-use crate::design::search::{apoapsis_miss, Feasibility, Flyer, Probe};
+use crate::design::search::{apoapsis_miss, both, Feasibility, Flyer, Probe};
 use crate::mission::Mission;
 
 /// The apoapsis altitude window, m.
@@ -144,27 +144,31 @@ pub fn gamma_with_options(
         radius_m: mission.planet.radius_m,
     };
     let mut flyers = Bank::BOTH.map(|b| Flyer::new(mission, b));
-    let mut banks = Vec::with_capacity(2);
-    for flyer in &mut flyers {
+    // One bank's range and, if asked, the sampled re-flights of its ends.
+    let one_bank = |flyer: &mut Flyer| -> Result<(GammaBank, Vec<BoundTrajectory>), DesignError> {
         let b = bank_range(flyer, window, limits, &feasibility)?;
-        banks.push(GammaBank { trajectories_flown: flyer.flown, ..b });
-    }
-    let mut trajectories = Vec::new();
-    for (flyer, b) in flyers.iter_mut().zip(&banks).filter(|_| options.bound_trajectories) {
-        for (end, gamma) in ["steep", "shallow"].into_iter().zip(b.flight_path_angle_deg) {
-            trajectories.push(BoundTrajectory {
-                name: format!("{}_{end}", flyer.bank().key()),
-                bank: flyer.bank(),
-                flight_path_angle_deg: gamma,
-                trajectory: flyer.trajectory(gamma)?,
-            });
+        let b = GammaBank { trajectories_flown: flyer.flown, ..b };
+        let mut trajectories = Vec::new();
+        if options.bound_trajectories {
+            for (end, gamma) in ["steep", "shallow"].into_iter().zip(b.flight_path_angle_deg) {
+                trajectories.push(BoundTrajectory {
+                    name: format!("{}_{end}", flyer.bank().key()),
+                    bank: flyer.bank(),
+                    flight_path_angle_deg: gamma,
+                    trajectory: flyer.trajectory(gamma)?,
+                });
+            }
         }
-    }
+        Ok((b, trajectories))
+    };
+    let [up, down] = both(&mut flyers, one_bank);
+    let ((lift_up, mut trajectories), (lift_down, trajectories_down)) = (up?, down?);
+    trajectories.extend(trajectories_down);
     Ok(GammaResult {
         window,
         limits: *limits,
-        lift_up: banks[0],
-        lift_down: banks[1],
+        lift_up,
+        lift_down,
         trajectories_flown: flyers.iter().map(|f| f.flown).sum(),
         trajectories,
         wall_time_s: started.elapsed().as_secs_f64(),

@@ -261,6 +261,16 @@ impl Flyer {
     }
 }
 
+/// Runs `f` on both flyers (lift up, lift down) at once: the two banks'
+/// searches share nothing, so they run on two threads when the rayon pool
+/// has them (one after the other on one). Each search is deterministic,
+/// so the results do not depend on the threads.
+pub(crate) fn both<T: Send>(flyers: &mut [Flyer; 2], f: impl Fn(&mut Flyer) -> T + Sync) -> [T; 2] {
+    let [a, b] = flyers;
+    let (x, y) = rayon::join(|| f(a), || f(b));
+    [x, y]
+}
+
 /// Capture: steep side = captured, or no exit (too steep); miss R/a.
 pub fn capture_miss(p: &Probe) -> Miss {
     if !p.exited() {
