@@ -20,7 +20,19 @@
 //! cargo bench -p acaps-benches --bench ode_solvers              # criterion
 //! cargo bench -p acaps-benches --bench ode_solvers -- --report  # the table
 //! cargo bench -p acaps-benches --bench ode_solvers -- --json    # for benches/peers.py
+//! cargo bench -p acaps-benches --bench ode_solvers -- --ensemble
 //! ```
+//!
+//! `--ensemble`: the same comparison over 13 entry angles (−10.8° … −9.6°,
+//! every one exits), because one trajectory is a poor sample at tight
+//! tolerances: two implementations of the same method take the same steps
+//! until the last bits of a stage differ, and from then on their step
+//! sequences part at random, so which one is "more accurate" at one
+//! tolerance on one case is a coin toss. Per tolerance and integrator: the
+//! total RHS evaluations and the median time of the whole ensemble, and the
+//! geometric mean over the cases of the apoapsis error at t_end (each case
+//! against its own rtol 1e-12 reference); then ode_solvers' ensemble time at
+//! acaps' accuracy, by log-log interpolation.
 
 use std::cell::Cell;
 use std::hint::black_box;
@@ -112,7 +124,15 @@ struct Problem {
 
 impl Problem {
     fn new() -> Self {
-        let mission = mars2007(RTOL_REF);
+        Self::at(None)
+    }
+
+    /// The problem at entry flight-path angle `gamma_deg` (None: the mission's).
+    fn at(gamma_deg: Option<f64>) -> Self {
+        let mut mission = mars2007(RTOL_REF);
+        if let Some(g) = gamma_deg {
+            mission.entry.flight_path_angle_deg = g;
+        }
         let dynamics = simulate::dynamics(&mission).expect("dynamics");
         let x0 = dynamics.entry_state(&mission.entry);
         let exit = simulate_with_options(&mission, &SimulateOptions { samples: false, ..Default::default() })
@@ -314,6 +334,66 @@ fn json() {
     );
 }
 
+/// Entry angles of the ensemble, deg.
+fn ensemble_angles() -> Vec<f64> {
+    (0..13).map(|k| -10.8 + 0.1 * k as f64).collect()
+}
+
+/// ln of the geometric mean of `errors` (zeros count as 1e-300).
+fn ln_geometric_mean(errors: &[f64]) -> f64 {
+    errors.iter().map(|e| e.max(1e-300).ln()).sum::<f64>() / errors.len() as f64
+}
+
+/// log-log interpolation of `time` at `error` along (error, time) points
+/// sorted by tolerance; None outside their range.
+fn time_at_error(points: &[(f64, f64)], error: f64) -> Option<f64> {
+    points.windows(2).find_map(|w| {
+        let ((e0, t0), (e1, t1)) = (w[0], w[1]);
+        let (lo, hi) = (e0.min(e1), e0.max(e1));
+        (lo <= error && error <= hi && e0 != e1).then(|| {
+            let f = (error.ln() - e0.ln()) / (e1.ln() - e0.ln());
+            (t0.ln() + f * (t1.ln() - t0.ln())).exp()
+        })
+    })
+}
+
+fn ensemble() {
+    let problems: Vec<Problem> = ensemble_angles().into_iter().map(|g| Problem::at(Some(g))).collect();
+    let references: Vec<f64> = problems.iter().map(|p| p.altitude_apoapsis_m(&p.acaps(RTOL_REF).x).1).collect();
+    let apoapsis_errors = |runs: &[Run]| -> Vec<f64> {
+        runs.iter().zip(&problems).zip(&references).map(|((r, p), apo)| (p.altitude_apoapsis_m(&r.x).1 - apo).abs()).collect()
+    };
+    println!("Mars 2007, fidelity 5, lift up, {} entry angles {:?} deg; fixed intervals to each angle's exit time at rtol 1e-12", problems.len(), ensemble_angles());
+    println!("time: median wall time of the whole ensemble; error: geometric mean over the cases of |apoapsis at t_end − its rtol-1e-12 value|");
+    println!();
+    println!("| rtol | acaps RHS evals | ode_solvers RHS evals | acaps time (µs) | ode_solvers time (µs) | acaps apoapsis err (m, geo. mean) | ode_solvers apoapsis err (m, geo. mean) |");
+    println!("|---|---|---|---|---|---|---|");
+    let mut acaps_points = Vec::new();
+    let mut peer_points = Vec::new();
+    for rtol in RTOLS {
+        let a: Vec<Run> = problems.iter().map(|p| p.acaps(rtol)).collect();
+        let o: Vec<Run> = problems.iter().map(|p| p.ode_solvers(rtol)).collect();
+        let ta = median_time(|| problems.iter().map(|p| p.acaps(rtol).x[R]).sum::<f64>());
+        let to = median_time(|| problems.iter().map(|p| p.ode_solvers(rtol).x[R]).sum::<f64>());
+        let (ea, eo) = (ln_geometric_mean(&apoapsis_errors(&a)).exp(), ln_geometric_mean(&apoapsis_errors(&o)).exp());
+        let evals = |runs: &[Run]| runs.iter().map(|r| r.rhs_evaluations).sum::<usize>();
+        println!("| {rtol:.0e} | {} | {} | {:.1} | {:.1} | {ea:.3e} | {eo:.3e} |", evals(&a), evals(&o), ta * 1e6, to * 1e6);
+        acaps_points.push((ea, ta, evals(&a)));
+        peer_points.push((eo, to, evals(&o)));
+    }
+    println!();
+    println!("| rtol (acaps) | acaps err (m) | acaps time (µs) | ode_solvers time at equal accuracy (µs) | ratio | acaps RHS evals | ode_solvers RHS evals at equal accuracy |");
+    println!("|---|---|---|---|---|---|---|");
+    let peer_time: Vec<(f64, f64)> = peer_points.iter().map(|p| (p.0, p.1)).collect();
+    let peer_evals: Vec<(f64, f64)> = peer_points.iter().map(|p| (p.0, p.2 as f64)).collect();
+    for (rtol, (e, t, n)) in RTOLS.iter().zip(&acaps_points) {
+        match (time_at_error(&peer_time, *e), time_at_error(&peer_evals, *e)) {
+            (Some(tp), Some(np)) => println!("| {rtol:.0e} | {e:.3e} | {:.1} | {:.1} | {:.3} | {n} | {np:.0} |", t * 1e6, tp * 1e6, tp / t),
+            _ => println!("| {rtol:.0e} | {e:.3e} | {:.1} | outside ode_solvers' range | | {n} | |", t * 1e6),
+        }
+    }
+}
+
 fn criterion_benches(c: &mut Criterion) {
     let problem = Problem::new();
     let sim_options = SimulateOptions { samples: false, ..Default::default() };
@@ -335,6 +415,8 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     if args.iter().any(|a| a == "--report") {
         report();
+    } else if args.iter().any(|a| a == "--ensemble") {
+        ensemble();
     } else if args.iter().any(|a| a == "--json") {
         json();
     } else {
