@@ -364,6 +364,13 @@ impl Dynamics {
         self.forces_with(x, &Controls::new(*command), sin_phi, cos_phi)
     }
 
+    /// [`Dynamics::forces`] with the controls' trigonometry already done.
+    #[inline]
+    pub fn forces_controls(&self, x: &[f64; N], controls: &Controls) -> Forces {
+        let (sin_phi, cos_phi) = sin_cos(x[LAT]);
+        self.forces_with(x, controls, sin_phi, cos_phi)
+    }
+
     /// [`Dynamics::forces`] with the trigonometry of the controls and of the
     /// latitude already done (the right-hand side needs them anyway).
     #[inline]

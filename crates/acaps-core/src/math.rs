@@ -101,6 +101,13 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 /// assert_eq!(wrap_360_deg(725.0), 5.0);
 /// ```
 pub fn wrap_360_deg(deg: f64) -> f64 {
+    // Most angles are already in range, or one turn out: no `fmod`.
+    if (0.0..360.0).contains(&deg) {
+        return deg + 0.0;
+    }
+    if (-360.0..0.0).contains(&deg) && deg + 360.0 < 360.0 {
+        return deg + 360.0;
+    }
     let w = deg.rem_euclid(360.0) + 0.0;
     if w >= 360.0 {
         0.0
@@ -120,6 +127,18 @@ mod tests {
         assert_eq!(wrap_360_deg(-1e-17), 0.0);
         assert!(wrap_360_deg(-0.0).is_sign_positive());
         assert_eq!(wrap_360_deg(725.0), 5.0);
+        // The fast paths give the general formula's bits.
+        let general = |d: f64| {
+            let w = d.rem_euclid(360.0) + 0.0;
+            if w >= 360.0 { 0.0 } else { w }
+        };
+        for i in -200_000..=200_000 {
+            let d = i as f64 * 0.0123456789;
+            assert_eq!(wrap_360_deg(d).to_bits(), general(d).to_bits(), "{d}");
+        }
+        for d in [-360.0, -1e-300, -0.0, 0.0, 359.99999999999994, 360.0, -359.99999999999994] {
+            assert_eq!(wrap_360_deg(d).to_bits(), general(d).to_bits(), "{d}");
+        }
     }
 
     /// Distance in units in the last place.

@@ -385,3 +385,23 @@ fn hinted_density_equals_plain_density_bit_for_bit() {
         }
     }
 }
+
+/// `Atmosphere::speed_of_sound_m_s` is `sample(..).speed_of_sound_m_s`,
+/// bit for bit, for every kind of model (the outputs use the former to
+/// skip the density), on a 10 m grid from −5 km to 1200 km.
+#[test]
+fn speed_of_sound_alone_is_the_samples() {
+    use acaps_core::atmosphere::{builtin_table, Atmosphere, Exponential, Us76};
+    let models = [
+        Atmosphere::Table(builtin_table("mars-gram-mean").unwrap()),
+        Atmosphere::Exponential(Exponential { density_kg_m3: 0.02, reference_altitude_m: 0.0, scale_height_m: 11.1e3 }),
+        Atmosphere::Us76(Us76),
+    ];
+    for m in &models {
+        for i in -500..=120_000 {
+            let h = i as f64 * 10.0;
+            let (a, b) = (m.speed_of_sound_m_s(h), m.sample(h).speed_of_sound_m_s);
+            assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits), "{} at {h} m", m.describe());
+        }
+    }
+}

@@ -103,6 +103,16 @@ impl Atmosphere {
             Atmosphere::Us76(u) => u.sample(altitude_m),
         }
     }
+    /// The speed of sound at `altitude_m`, m/s, if the model has one: what
+    /// [`Atmosphere::sample`] gives, without the other properties (a
+    /// table's density `exp` in particular).
+    pub fn speed_of_sound_m_s(&self, altitude_m: f64) -> Option<f64> {
+        match self {
+            Atmosphere::Exponential(_) => None,
+            Atmosphere::Table(t) => t.speed_of_sound_m_s(altitude_m),
+            Atmosphere::Us76(u) => u.sample(altitude_m).speed_of_sound_m_s,
+        }
+    }
     /// Lowest altitude at which the model is defined, if it has one
     /// (a table that does not start at 0 m). Below it a simulation stops
     /// with an error.

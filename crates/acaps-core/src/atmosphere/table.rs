@@ -426,6 +426,12 @@ impl Table {
         }
     }
 
+    /// The speed-of-sound column at `altitude_m` (as in [`Table::sample`]).
+    pub fn speed_of_sound_m_s(&self, altitude_m: f64) -> Option<f64> {
+        self.speeds_of_sound_m_s.as_ref()?;
+        Self::linear(&self.speeds_of_sound_m_s, self.locate(altitude_m))
+    }
+
     /// `None` if the table starts at 0 m (or below), else its bottom altitude.
     ///
     /// ```

@@ -88,24 +88,31 @@ pub fn elliptic_positions(r0: [f64; 3], v0: [f64; 3], mu: f64, dt: &[f64]) -> Op
     let n = (mu * inv_a * inv_a * inv_a).sqrt();
     let c = 1.0 - r0n * inv_a;
     let s = dot(r0, v0) / (mu * a).sqrt();
-    let mut de = 0.0f64;
+    // c = e cos E₀, s = e sin E₀: |f''| ≤ e and |f'| ≥ 1 − e for the Kepler
+    // function f below, so after a Newton step δ the error is at most
+    // e δ² / (2(1 − e)).
+    let e = c.hypot(s);
+    let newton_error = e / (2.0 * (1.0 - e));
+    let (mut de, mut sd, mut cd) = (0.0f64, 0.0, 1.0);
     let mut out = Vec::with_capacity(dt.len());
     for &t in dt {
         let m = n * t;
-        // Warm start: the previous ΔE moved on by the mean motion.
-        de += m - (de - c * de.sin() + s * (1.0 - de.cos()));
+        // Warm start: the previous ΔE moved on by the mean motion (its sine
+        // and cosine are the previous point's).
+        de += m - (de - c * sd + s * (1.0 - cd));
         // Newton; |Δ| falls quadratically from a guess within ~0.1 rad, so
-        // 30 iterations is a bound that is never reached in practice.
+        // 30 iterations is a bound that is never reached in practice. It
+        // stops once the error bound of the step just taken is below 1e-15.
         for _ in 0..30 {
-            let (sd, cd) = crate::math::sin_cos(de);
+            (sd, cd) = crate::math::sin_cos(de);
             let f = de - c * sd + s * (1.0 - cd) - m;
             let step = f / (1.0 - c * cd + s * sd);
             de -= step;
-            if step.abs() <= 1e-15 * de.abs().max(1.0) {
+            if step.abs() <= 1e-15 * de.abs().max(1.0) || newton_error * step * step <= 1e-15 * de.abs().max(1.0) {
                 break;
             }
         }
-        let (sd, cd) = crate::math::sin_cos(de);
+        (sd, cd) = crate::math::sin_cos(de);
         let f = 1.0 - a / r0n * (1.0 - cd);
         let g = t - (de - sd) / n;
         out.push([f * r0[0] + g * v0[0], f * r0[1] + g * v0[1], f * r0[2] + g * v0[2]]);

@@ -199,6 +199,15 @@ impl OdeSystem<N> for System<'_> {
 }
 
 impl System<'_> {
+    /// The controls in force at (t, x), their trigonometry cached.
+    fn controls_at(&mut self, t: f64, x: &[f64; N]) -> &Controls {
+        let c = self.command(t, x);
+        if c != self.controls.command {
+            self.controls = Controls::new(c);
+        }
+        &self.controls
+    }
+
     /// The g-load integrand (canonical |a|) at (t, x): from the last
     /// evaluation when it was at exactly this state, else evaluated.
     fn load(&mut self, t: f64, x: &[f64; N]) -> f64 {
@@ -206,11 +215,8 @@ impl System<'_> {
             let [a_s, a_n, a_w] = self.last_accel;
             return Forces::magnitude(a_s, a_n, a_w);
         }
-        let c = self.command(t, x);
-        if c != self.controls.command {
-            self.controls = Controls::new(c);
-        }
-        self.dynamics.load(x, &self.controls)
+        let dynamics = self.dynamics;
+        dynamics.load(x, self.controls_at(t, x))
     }
 }
 
@@ -353,7 +359,7 @@ impl<'a> Flight<'a> {
             system,
         };
         if flight.samples_on {
-            flight.samples.push(output::sample(dynamics, 0.0, &x0, &command0));
+            flight.samples.push(output::sample(dynamics, 0.0, &x0, &Controls::new(command0)));
             flight.next_output = 1;
         }
         check_singular(dynamics, 0.0, &x0)?;
@@ -509,8 +515,8 @@ impl<'a> Flight<'a> {
                     break;
                 }
                 let x = seg.eval(t);
-                let c = self.system.command(t, &x);
-                self.samples.push(Sample { time_s, ..output::sample(dynamics, t, &x, &c) });
+                let controls = self.system.controls_at(t, &x);
+                self.samples.push(Sample { time_s, ..output::sample(dynamics, t, &x, controls) });
                 self.next_output += 1;
             }
         }
@@ -549,8 +555,9 @@ impl<'a> Flight<'a> {
         if self.samples_on {
             let t_s = self.seconds(t);
             if self.samples.last().is_none_or(|s| (s.time_s - t_s).abs() > 1e-9 * t_s.max(1.0)) {
-                let c = self.system.command(t, &x);
-                self.samples.push(Sample { time_s: t_s, ..output::sample(self.system.dynamics, t, &x, &c) });
+                let dynamics = self.system.dynamics;
+                let controls = self.system.controls_at(t, &x);
+                self.samples.push(Sample { time_s: t_s, ..output::sample(dynamics, t, &x, controls) });
             }
         }
         self.final_tx = Some((t, x));

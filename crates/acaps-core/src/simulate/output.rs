@@ -3,8 +3,7 @@
 
 use std::io::Write;
 
-use crate::dynamics::{Dynamics, GAMMA, HEAT, LAT, LON, MASS, N, PSI, V};
-use crate::guidance::Command;
+use crate::dynamics::{Controls, Dynamics, GAMMA, HEAT, LAT, LON, MASS, N, PSI, V};
 use crate::math::wrap_360_deg;
 use crate::STANDARD_GRAVITY_M_S2;
 
@@ -94,20 +93,21 @@ sample_columns! {
 /// Computes every post-flight variable at canonical time `t` and state `x`
 /// under `command` (MODEL.md §6). The forces come from
 /// [`Dynamics::forces`], the same function the right-hand side uses.
-pub(crate) fn sample(dynamics: &Dynamics, t: f64, x: &[f64; N], command: &Command) -> Sample {
+pub(crate) fn sample(dynamics: &Dynamics, t: f64, x: &[f64; N], controls: &Controls) -> Sample {
+    let command = &controls.command;
     let s = dynamics.scales();
     let acc = s.acceleration_m_s2();
-    let f = dynamics.forces(x, command);
+    let f = dynamics.forces_controls(x, controls);
     let mass_kg = x[MASS] * s.mass_kg;
     let speed_m_s = x[V] * s.speed_m_s;
     let altitude_m = dynamics.altitude_m(x);
     let to_g = acc / STANDARD_GRAVITY_M_S2;
     let (tangential_g, normal_g, binormal_g) = (f.a_s * to_g, f.a_n * to_g, f.a_w * to_g);
-    let mach = dynamics.atmosphere().sample(altitude_m).speed_of_sound_m_s.map(|a| speed_m_s / a);
+    let mach = dynamics.atmosphere().speed_of_sound_m_s(altitude_m).map(|a| speed_m_s / a);
 
     // Inertial frame: the planet-fixed axes at t = 0, so rotate by Ω t.
     let (pos, vel) = dynamics.position_velocity(x);
-    let (sa, ca) = (dynamics.omega() * t).sin_cos();
+    let (sa, ca) = crate::math::sin_cos(dynamics.omega() * t);
     let rot = |p: [f64; 3]| [ca * p[0] - sa * p[1], sa * p[0] + ca * p[1], p[2]];
     let (pos, vel) = (rot(pos), rot(vel));
     let h_unit = mass_kg * s.length_m * s.speed_m_s;
