@@ -29,9 +29,18 @@ def corridor2007(mars2007):
     return acaps.corridor(mars2007, target_apoapsis_altitude_m=400e3)
 
 
-def test_corridor_equals_cli_json(corridor2007):
+def test_corridor_equals_cli_json(mars2007, corridor2007):
     cli = cli_json("corridor", M2007, "--target-apoapsis-altitude-m", "400e3")
-    assert strip_times(corridor2007.to_dict()) == strip_times(cli)
+    # Without --csv the CLI flies no sampled re-flights of the bounds: as
+    # trajectories=False here.
+    fast = acaps.corridor(mars2007, target_apoapsis_altitude_m=400e3, trajectories=False)
+    assert fast.trajectories == {}
+    assert strip_times(fast.to_dict()) == strip_times(cli)
+    # With them (the default) the result is the same but for the count.
+    full = strip_times(corridor2007.to_dict())
+    assert full.pop("trajectories_flown") == cli["trajectories_flown"] + len(corridor2007.trajectories)
+    cli.pop("trajectories_flown")
+    assert full == strip_times(cli)
     c = corridor2007
     assert c.corridor == cli["corridor"] and c.lift_up == cli["lift_up"] and c.limits == cli["limits"]
     assert c.corridor["width_deg"] == pytest.approx(c.corridor["upper_deg"] - c.corridor["lower_deg"])
@@ -39,7 +48,7 @@ def test_corridor_equals_cli_json(corridor2007):
 
 def test_corridor_limits_match_cli_flags(mars2007):
     py = acaps.corridor(mars2007, max_heat_rate_w_cm2=25.0, max_g_load=math.inf, tolerance_deg=0.01,
-                        search_interval_deg=(-20.0, -5.0))
+                        search_interval_deg=(-20.0, -5.0), trajectories=False)
     cli = cli_json("corridor", M2007, "--max-heat-rate-w-cm2", "25", "--max-g", "inf", "--tolerance-deg", "0.01",
                    "--search-interval-deg=-20:-5")
     d = py.to_dict()
@@ -78,7 +87,13 @@ def test_corridor_errors(mars2007):
 def test_gamma_equals_cli_json(mars2007):
     g = acaps.gamma(mars2007, (375e3, 425e3))
     cli = cli_json("gamma", M2007, "--apoapsis-window-m", "375e3:425e3")
-    assert strip_times(g.to_dict()) == strip_times(cli)
+    fast = acaps.gamma(mars2007, (375e3, 425e3), trajectories=False)
+    assert fast.trajectories == {}
+    assert strip_times(fast.to_dict()) == strip_times(cli)  # the CLI without --csv
+    full = strip_times(g.to_dict())
+    assert full.pop("trajectories_flown") == cli["trajectories_flown"] + len(g.trajectories) == cli["trajectories_flown"] + 4
+    cli.pop("trajectories_flown")
+    assert full == strip_times(cli)
     up = g.lift_up
     assert up["converged"]
     lo, hi = up["flight_path_angle_deg"]
