@@ -385,8 +385,10 @@ impl<'a> Flight<'a> {
                 // estimate is dominated by the stages beyond the kink (an
                 // O(h·δ) term, δ the overshoot), not by the smooth flow in
                 // the next shell, which supports the step proposed before.
+                // (Both are positive and finite after an accepted step; were
+                // one not, the integrator's own proposal simply stands.)
                 let h = self.integ.step_size().abs().max(proposal);
-                self.integ.propose_step_size(h).expect("a positive step");
+                let _ = self.integ.propose_step_size(h);
             }
             self.after_step()?;
             let t = self.integ.t();
