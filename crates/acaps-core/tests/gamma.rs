@@ -18,7 +18,7 @@ fn fly(mission: &Mission, bank: Bank, gamma_deg: f64) -> Summary {
     let mut m = mission.clone();
     m.entry.flight_path_angle_deg = gamma_deg;
     m.guidance = GuidanceSpec::Constant(Command { bank_rad: bank.bank_rad(), ..Command::default() });
-    simulate_with_options(&m, &SimulateOptions { samples: false, periapsis_altitude_m: None }).expect("flies").summary
+    simulate_with_options(&m, &SimulateOptions { samples: false, ..SimulateOptions::default() }).expect("flies").summary
 }
 
 /// Apoapsis altitude after exit (`None`: no exit; ∞: open orbit).

@@ -288,3 +288,90 @@ fn steps_end_at_table_shell_crossings() {
         assert!(pair[1] * 10.0 <= pair[0], "{errors:?}");
     }
 }
+
+/// E = ½v² − U(r, φ) − ½Ω²r²cos²φ (rotating frame, SI) of a sample.
+fn rotating_frame_energy(d: &acaps_core::dynamics::Dynamics, s: &acaps_core::simulate::Sample) -> f64 {
+    let sc = d.scales();
+    let r = (sc.length_m + s.altitude_m) / sc.length_m;
+    let lat = s.latitude_deg.to_radians();
+    let v = s.speed_m_s / sc.speed_m_s;
+    let w = d.omega();
+    (0.5 * v * v - d.gravity().potential(r, lat) - 0.5 * w * w * r * r * lat.cos().powi(2)) * sc.speed_m_s * sc.speed_m_s
+}
+
+/// The energy law behind `stop_when_trapped`: in the rotating frame
+/// E = ½v² − U − ½Ω²r²cos²φ changes only by the drag's work, dE/dt = −(D/m)·v
+/// (lift and the Coriolis force are normal to v; zonal gravity and the
+/// centrifugal potential are steady there). Checked on Mars 2007 at
+/// fidelity 5 (J2+J3, rotating) against the trapezoidal integral of the
+/// sampled drag power: the 1 s samples integrate a pulse ~100 s wide, and
+/// the density's kinks at the shells make the rule's error O(h²) there:
+/// measured 2.0e-6 of the energy lost, tolerance 2e-5.
+#[test]
+fn rotating_frame_energy_falls_by_the_work_of_drag() {
+    let mut m = mars2007();
+    m.set_fidelity(5).unwrap();
+    m.simulation.output_step_s = 0.25;
+    let d = acaps_core::simulate::dynamics(&m).unwrap();
+    let t = simulate(&m).unwrap();
+    let s = &t.samples;
+    let mut work = 0.0;
+    let mut worst = 0.0f64;
+    for k in 1..s.len() {
+        let p = |i: usize| s[i].drag_n / s[i].mass_kg * s[i].speed_m_s;
+        work += 0.5 * (p(k - 1) + p(k)) * (s[k].time_s - s[k - 1].time_s);
+        let change = rotating_frame_energy(&d, &s[k]) - rotating_frame_energy(&d, &s[0]);
+        worst = worst.max((change + work).abs());
+    }
+    println!("energy lost {work:.6e} J/kg, worst |ΔE + ∫(D/m)v dt| {worst:.3e} J/kg ({:.2e} of it)", worst / work);
+    assert!(work > 1e6, "{work}");
+    assert!(worst < 2e-5 * work, "{worst} J/kg");
+}
+
+/// `stop_when_trapped` ends a flight that cannot exit as soon as its
+/// energy is below the interface's, and changes nothing else: entries that
+/// are too steep to exit stop early as `Trapped`, with fewer evaluations,
+/// unless they reach the ground still faster than that (the steepest here);
+/// exiting ones fly exactly as without it.
+#[test]
+fn trapped_flights_stop_early_and_exiting_ones_are_unchanged() {
+    let mut m = mars2007();
+    m.set_fidelity(5).unwrap();
+    let summary_only = SimulateOptions { samples: false, ..SimulateOptions::default() };
+    let trapping = SimulateOptions { stop_when_trapped: true, ..summary_only };
+    let fly = |gamma: f64, o: &SimulateOptions| {
+        let mut m = m.clone();
+        m.entry.flight_path_angle_deg = gamma;
+        acaps_core::simulate::simulate_with_options(&m, o).map(|t| t.summary)
+    };
+    let mut trapped = 0;
+    for gamma in [-80.0, -40.0, -20.0, -11.5] {
+        let full = fly(gamma, &summary_only);
+        let early = fly(gamma, &trapping).expect("flies");
+        // Flown out, none of these exits (impact, or a descent singularity).
+        assert!(full.as_ref().map_or(true, |s| s.termination != Termination::AtmosphericExit), "{gamma}: {full:?}");
+        if early.termination != Termination::Trapped {
+            // Still too fast to be trapped when it hits: the same flight.
+            assert_eq!(early.termination, Termination::SurfaceImpact, "{gamma}");
+            assert_eq!(early.stats.rhs_evaluations, full.as_ref().unwrap().stats.rhs_evaluations, "{gamma}");
+            println!("γ {gamma}: impact at {:.1} s before it is trapped", early.final_state.time_s);
+            continue;
+        }
+        trapped += 1;
+        if let Ok(full) = full {
+            assert!(early.final_state.time_s < full.final_state.time_s, "{gamma}");
+            assert!(early.stats.rhs_evaluations < full.stats.rhs_evaluations, "{gamma}");
+            println!("γ {gamma}: trapped at {:.1} s after {} evaluations; flown out {:?} at {:.1} s after {}", early.final_state.time_s, early.stats.rhs_evaluations, full.termination, full.final_state.time_s, full.stats.rhs_evaluations);
+        }
+    }
+    assert!(trapped >= 2, "{trapped} of 4 trapped");
+    let without_wall = |mut s: acaps_core::simulate::Summary| {
+        s.stats.wall_time_s = 0.0;
+        s
+    };
+    for gamma in [-10.9, -10.5, -9.5] {
+        let (a, b) = (fly(gamma, &summary_only).unwrap(), fly(gamma, &trapping).unwrap());
+        assert_eq!(a.termination, Termination::AtmosphericExit);
+        assert_eq!(without_wall(a), without_wall(b), "{gamma}");
+    }
+}

@@ -30,6 +30,7 @@ pub(crate) fn options(
     Ok(SimulateOptions {
         samples,
         periapsis_altitude_m,
+        ..SimulateOptions::default()
     })
 }
 

@@ -238,7 +238,7 @@ pub fn compare(mission_a: &Mission, mission_b: &Mission, options: &CompareOption
 fn fly(mission: &Mission, configuration: &'static str, options: &CompareOptions) -> Result<Configuration> {
     let models = mission.simulation.models;
     let label = models.describe();
-    let sim_options = SimulateOptions { samples: true, periapsis_altitude_m: options.periapsis_altitude_m };
+    let sim_options = SimulateOptions { samples: true, periapsis_altitude_m: options.periapsis_altitude_m, ..SimulateOptions::default() };
     let flight = || {
         simulate_with_options(mission, &sim_options)
             .map_err(|source| CompareError::Simulation { configuration, label: label.clone(), source })

@@ -146,7 +146,9 @@ impl Flyer {
             return Ok(*p);
         }
         let m = self.at(gamma_deg);
-        let options = SimulateOptions { samples: false, periapsis_altitude_m: None };
+        // Only whether a flight exits matters for one that does not: it
+        // stops as soon as it cannot.
+        let options = SimulateOptions { samples: false, periapsis_altitude_m: None, stop_when_trapped: true };
         self.flown += 1;
         let t = match simulate_with_options(&m, &options) {
             Ok(t) => t,

@@ -71,11 +71,24 @@ pub struct SimulateOptions {
     /// Target periapsis altitude of the apoapsis burn after exit, m
     /// (`None`: the apoapsis altitude, i.e. circularise).
     pub periapsis_altitude_m: Option<f64>,
+    /// End the run ([`Termination::Trapped`]) as soon as the vehicle can no
+    /// longer climb back to the interface altitude: for design searches,
+    /// which only need to know that a flight does not exit. The test is
+    /// exact for the model: in the rotating frame the energy
+    /// E = ½v² − U(r, φ) − ½Ω²r²cos²φ (zonal gravity and the centrifugal
+    /// potential are both steady there) changes only by the work of the
+    /// aerodynamic force, −D·v ≤ 0 (lift is normal to v), so once E is below
+    /// the least value it can have at the interface, −max U − ½Ω²r_I²
+    /// (|P₂|, |P₃| ≤ 1 bound max U), no later state reaches the interface.
+    /// A margin of max(1e-6, 10·rtol) of that energy covers the integration
+    /// error. Used only for a constant command without thrust (thrust does
+    /// work); otherwise the run goes on to its usual end.
+    pub stop_when_trapped: bool,
 }
 
 impl Default for SimulateOptions {
     fn default() -> Self {
-        Self { samples: true, periapsis_altitude_m: None }
+        Self { samples: true, periapsis_altitude_m: None, stop_when_trapped: false }
     }
 }
 
@@ -268,6 +281,9 @@ struct Flight<'a> {
     kinks: Vec<f64>,
     /// Fraction of the time to a kink by which a step ends past it.
     kink_overshoot: f64,
+    /// The rotating-frame energy (canonical) below which the vehicle can no
+    /// longer reach the interface (see `SimulateOptions::stop_when_trapped`).
+    trapped_below: Option<f64>,
     x0: [f64; N],
 }
 
@@ -355,9 +371,20 @@ impl<'a> Flight<'a> {
                 _ => Vec::new(),
             },
             kink_overshoot: KINK_OVERSHOOT_PER_SQRT_RTOL * sim.rtol.sqrt(),
+            trapped_below: None,
             x0,
             system,
         };
+        let unpowered = flight.system.guidance.constant().is_some_and(|c| c.thrust_n == 0.0);
+        if options.stop_when_trapped && unpowered {
+            let g = dynamics.gravity();
+            let (r_i, omega) = (flight.r_interface, dynamics.omega());
+            let q = g.radius / r_i;
+            let max_potential = g.mu / r_i * (1.0 + g.j2.abs() * q * q + g.j3.abs() * q * q * q);
+            let least_at_interface = -max_potential - 0.5 * omega * omega * r_i * r_i;
+            let margin = (1e-6f64).max(10.0 * sim.rtol) * least_at_interface.abs();
+            flight.trapped_below = Some(least_at_interface - margin);
+        }
         if flight.samples_on {
             flight.samples.push(output::sample(dynamics, 0.0, &x0, &Controls::new(command0)));
             flight.next_output = 1;
@@ -542,6 +569,9 @@ impl<'a> Flight<'a> {
             check_singular(dynamics, t1, &xb)?;
             if t1 >= self.t_end {
                 self.finish_at(t1, xb);
+            } else if self.trapped_below.is_some_and(|e| rotating_frame_energy(dynamics, &xb) < e) {
+                self.termination = Some(Termination::Trapped);
+                self.finish_at(t1, xb);
             }
         }
         Ok(())
@@ -647,6 +677,15 @@ fn periodic_command(system: &mut System<'_>, t: f64, x: &[f64; N], held: &Comman
         inertial_speed_m_s: (vel[0] * vel[0] + vel[1] * vel[1] + vel[2] * vel[2]).sqrt() * s.speed_m_s,
     };
     system.guidance.command(&GuidanceInput { time_s: t * system.time_s, state: &state, derived: Some(&derived) })
+}
+
+/// E = ½v̄² − U(r̄, φ) − ½Ω̄²r̄²cos²φ, canonical: the energy in the rotating
+/// frame, which only the aerodynamic (and thrust) forces change.
+fn rotating_frame_energy(dynamics: &Dynamics, x: &[f64; N]) -> f64 {
+    let (r, lat, v) = (x[R], x[LAT], x[V]);
+    let omega = dynamics.omega();
+    let cos_lat = crate::math::sin_cos(lat).1;
+    0.5 * v * v - dynamics.gravity().potential(r, lat) - 0.5 * omega * omega * r * r * cos_lat * cos_lat
 }
 
 /// The smallest positive root of a s² + b s + c (None if there is none),

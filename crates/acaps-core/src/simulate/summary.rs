@@ -15,6 +15,9 @@ pub enum Termination {
     SurfaceImpact,
     /// Reached the mission's duration (ACAPS `tsim`) still in flight.
     TimeLimit,
+    /// Can no longer climb back to the interface (its energy is too low; only
+    /// with [`SimulateOptions::stop_when_trapped`](crate::simulate::SimulateOptions)).
+    Trapped,
 }
 
 impl Termination {
@@ -24,6 +27,7 @@ impl Termination {
             Termination::AtmosphericExit => "atmospheric exit",
             Termination::SurfaceImpact => "surface impact",
             Termination::TimeLimit => "time limit",
+            Termination::Trapped => "cannot exit (energy below the interface's)",
         }
     }
 }
