@@ -23,9 +23,9 @@
 //! cargo bench -p acaps-benches --bench ode_solvers -- --ensemble
 //! ```
 //!
-//! `--ensemble`: the same comparison over 13 entry angles (−10.8° … −9.6°,
-//! every one exits), because one trajectory is a poor sample at tight
-//! tolerances: two implementations of the same method take the same steps
+//! `--ensemble`: the same comparison over 41 entry angles (−10.8° … −9.6°
+//! every 0.03°; every one exits), because one trajectory is a poor sample
+//! at tight tolerances: two implementations of the same method take the same steps
 //! until the last bits of a stage differ, and from then on their step
 //! sequences part at random, so which one is "more accurate" at one
 //! tolerance on one case is a coin toss. Per tolerance and integrator: the
@@ -336,7 +336,7 @@ fn json() {
 
 /// Entry angles of the ensemble, deg.
 fn ensemble_angles() -> Vec<f64> {
-    (0..13).map(|k| -10.8 + 0.1 * k as f64).collect()
+    (0..41).map(|k| -10.8 + 0.03 * k as f64).collect()
 }
 
 /// ln of the geometric mean of `errors` (zeros count as 1e-300).
