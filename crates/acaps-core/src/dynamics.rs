@@ -278,9 +278,12 @@ impl Dynamics {
     /// atmosphere's speed of sound, else from its temperature with the
     /// planet's gas (`a = √(γ R T)`), else `None` (MODEL.md §4).
     pub fn mach(&self, altitude_m: f64, speed_m_s: f64) -> Option<f64> {
-        let s = self.atmosphere.sample(altitude_m);
-        let gas = self.mach.flatten();
-        let a = s.speed_of_sound_m_s.or_else(|| Some(gas?.speed_of_sound_m_s(s.temperature_k?)))?;
+        // The speed of sound alone (no density exp); the whole sample only
+        // for the temperature when there is no speed-of-sound column.
+        let a = self.atmosphere.speed_of_sound_m_s(altitude_m).or_else(|| {
+            let gas = self.mach.flatten()?;
+            Some(gas.speed_of_sound_m_s(self.atmosphere.sample(altitude_m).temperature_k?))
+        })?;
         Some(speed_m_s / a)
     }
 
@@ -360,8 +363,7 @@ impl Dynamics {
     /// Accelerations at state `x` under `command` (MODEL.md §2, §3, §6).
     #[inline]
     pub fn forces(&self, x: &[f64; N], command: &Command) -> Forces {
-        let (sin_phi, cos_phi) = sin_cos(x[LAT]);
-        self.forces_with(x, &Controls::new(*command), sin_phi, cos_phi)
+        self.forces_controls(x, &Controls::new(*command))
     }
 
     /// [`Dynamics::forces`] with the controls' trigonometry already done.

@@ -3,26 +3,14 @@
 //! the search used (so the check is exact, not a comparison of two models).
 //! Mission: `missions/mars2007.toml` (ACAPS 1.1 inputs).
 
-use std::path::Path;
+mod design_common;
 
 use acaps_core::design::corridor::{BankCorridor, Bound};
 use acaps_core::design::orbit::ConicType;
 use acaps_core::design::{corridor, corridor_with_options, Bank, Corridor, Binding, CorridorLimits, DesignError, DesignOptions, NoCorridor};
-use acaps_core::guidance::Command;
-use acaps_core::mission::{GuidanceSpec, Mission};
-use acaps_core::simulate::{simulate_with_options, SimulateOptions, Summary, Termination};
-
-fn mars2007() -> Mission {
-    Mission::from_file(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/mars2007.toml")).expect("shipped mission")
-}
-
-/// One summary-only flight at (bank, γ).
-fn fly(mission: &Mission, bank: Bank, gamma_deg: f64) -> Summary {
-    let mut m = mission.clone();
-    m.entry.flight_path_angle_deg = gamma_deg;
-    m.guidance = GuidanceSpec::Constant(Command { bank_rad: bank.bank_rad(), ..Command::default() });
-    simulate_with_options(&m, &SimulateOptions { samples: false, ..SimulateOptions::default() }).expect("flies").summary
-}
+use acaps_core::mission::Mission;
+use acaps_core::simulate::{Summary, Termination};
+use design_common::{fly, mars2007};
 
 fn captured(s: &Summary) -> bool {
     s.termination == Termination::AtmosphericExit

@@ -2,24 +2,12 @@
 //! flying one tolerance inside and outside them with the same simulator.
 //! Mission: `missions/mars2007.toml` (ACAPS 1.1 inputs), window 375–425 km.
 
-use std::path::Path;
+mod design_common;
 
 use acaps_core::design::gamma::GammaMiss;
 use acaps_core::design::{gamma, gamma_with_options, ApoapsisWindow, Bank, Binding, CorridorLimits, DesignError, DesignOptions};
-use acaps_core::guidance::Command;
-use acaps_core::mission::{GuidanceSpec, Mission};
-use acaps_core::simulate::{simulate_with_options, SimulateOptions, Summary, Termination};
-
-fn mars2007() -> Mission {
-    Mission::from_file(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions/mars2007.toml")).expect("shipped mission")
-}
-
-fn fly(mission: &Mission, bank: Bank, gamma_deg: f64) -> Summary {
-    let mut m = mission.clone();
-    m.entry.flight_path_angle_deg = gamma_deg;
-    m.guidance = GuidanceSpec::Constant(Command { bank_rad: bank.bank_rad(), ..Command::default() });
-    simulate_with_options(&m, &SimulateOptions { samples: false, ..SimulateOptions::default() }).expect("flies").summary
-}
+use acaps_core::simulate::{Summary, Termination};
+use design_common::{fly, mars2007};
 
 /// Apoapsis altitude after exit (`None`: no exit; ∞: open orbit).
 fn apoapsis(s: &Summary) -> Option<f64> {

@@ -205,12 +205,7 @@ pub fn corridor(mission: &Mission, limits: &CorridorLimits) -> Result<Corridor, 
 pub fn corridor_with_options(mission: &Mission, limits: &CorridorLimits, options: &DesignOptions) -> Result<Corridor, DesignError> {
     let started = Instant::now();
     limits.validate()?;
-    let feasibility = Feasibility {
-        max_heat_rate_w_cm2: limits.max_heat_rate_w_cm2,
-        max_g_load: limits.max_g_load,
-        min_apoapsis_altitude_m: limits.min_apoapsis_altitude_m,
-        radius_m: mission.planet.radius_m,
-    };
+    let feasibility = Feasibility::new(limits, limits.min_apoapsis_altitude_m, mission.planet.radius_m);
     let mut flyers = Bank::BOTH.map(|b| Flyer::new(mission, b));
     // One bank's bounds, its target angle (with the apoapsis and peaks of
     // its cached flight) and, if asked, the sampled re-flights.
@@ -236,12 +231,7 @@ pub fn corridor_with_options(mission: &Mission, limits: &CorridorLimits, options
             ];
             for (what, gamma) in named {
                 if let Some(gamma) = gamma {
-                    trajectories.push(BoundTrajectory {
-                        name: format!("{}_{what}", flyer.bank().key()),
-                        bank: flyer.bank(),
-                        flight_path_angle_deg: gamma,
-                        trajectory: flyer.trajectory(gamma)?,
-                    });
+                    trajectories.push(bound_trajectory(flyer, what, gamma)?);
                 }
             }
         }
@@ -291,6 +281,17 @@ pub fn corridor_with_options(mission: &Mission, limits: &CorridorLimits, options
         trajectories_flown: flyers.iter().map(|f| f.flown).sum(),
         trajectories,
         wall_time_s: started.elapsed().as_secs_f64(),
+    })
+}
+
+/// `flyer`'s trajectory at `gamma_deg` with samples, named
+/// `<bank>_<what>` (e.g. `lift_up_upper_dynamic`).
+pub(crate) fn bound_trajectory(flyer: &mut Flyer, what: &str, gamma_deg: f64) -> Result<BoundTrajectory, DesignError> {
+    Ok(BoundTrajectory {
+        name: format!("{}_{what}", flyer.bank().key()),
+        bank: flyer.bank(),
+        flight_path_angle_deg: gamma_deg,
+        trajectory: flyer.trajectory(gamma_deg)?,
     })
 }
 

@@ -15,7 +15,7 @@
 use std::fmt;
 use std::time::Instant;
 
-use crate::design::corridor::{ends, not_bracketed, BoundTrajectory};
+use crate::design::corridor::{bound_trajectory, ends, not_bracketed, BoundTrajectory};
 use crate::design::limits::{Bank, Binding, CorridorLimits, DesignError, DesignOptions};
 use crate::design::search::{apoapsis_miss, both, Feasibility, Flyer, Probe};
 use crate::mission::Mission;
@@ -137,12 +137,7 @@ pub fn gamma_with_options(
     let started = Instant::now();
     window.validate()?;
     limits.validate()?;
-    let feasibility = Feasibility {
-        max_heat_rate_w_cm2: limits.max_heat_rate_w_cm2,
-        max_g_load: limits.max_g_load,
-        min_apoapsis_altitude_m: window.min_m,
-        radius_m: mission.planet.radius_m,
-    };
+    let feasibility = Feasibility::new(limits, window.min_m, mission.planet.radius_m);
     let mut flyers = Bank::BOTH.map(|b| Flyer::new(mission, b));
     // One bank's range and, if asked, the sampled re-flights of its ends.
     let one_bank = |flyer: &mut Flyer| -> Result<(GammaBank, Vec<BoundTrajectory>), DesignError> {
@@ -151,12 +146,7 @@ pub fn gamma_with_options(
         let mut trajectories = Vec::new();
         if options.bound_trajectories {
             for (end, gamma) in ["steep", "shallow"].into_iter().zip(b.flight_path_angle_deg) {
-                trajectories.push(BoundTrajectory {
-                    name: format!("{}_{end}", flyer.bank().key()),
-                    bank: flyer.bank(),
-                    flight_path_angle_deg: gamma,
-                    trajectory: flyer.trajectory(gamma)?,
-                });
+                trajectories.push(bound_trajectory(flyer, end, gamma)?);
             }
         }
         Ok((b, trajectories))

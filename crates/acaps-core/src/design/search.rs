@@ -298,6 +298,12 @@ pub struct Feasibility {
 }
 
 impl Feasibility {
+    /// The heat and g limits of `limits`, with `min_apoapsis_altitude_m`
+    /// (the corridor's minimum, or a gamma window's lower edge).
+    pub fn new(limits: &crate::design::limits::CorridorLimits, min_apoapsis_altitude_m: f64, radius_m: f64) -> Self {
+        Self { max_heat_rate_w_cm2: limits.max_heat_rate_w_cm2, max_g_load: limits.max_g_load, min_apoapsis_altitude_m, radius_m }
+    }
+
     /// The margins of the three limits, each dimensionless, ≥ 0 when the
     /// limit is respected and continuous in γ while the vehicle exits:
     /// 1 − R_min/r_a (r_a = ∞ for open orbits: 1), 1 − q/q_max, 1 − n/n_max.
