@@ -375,3 +375,37 @@ fn trapped_flights_stop_early_and_exiting_ones_are_unchanged() {
         assert_eq!(without_wall(a), without_wall(b), "{gamma}");
     }
 }
+
+/// The end nodes of a table are not kinks (MODEL.md §4): above the top the
+/// density continues with the top shell's scale height, and a flight below
+/// the bottom ends. A two-node table sampled from the exponential model, with
+/// its top (100 km) below the entry (124.7 km), is that exponential
+/// everywhere the vehicle flies, so fidelity 3 (table) must take the steps
+/// of fidelity 2 (exponential): the same evaluations, and outputs equal to
+/// the rounding of the densities (exp(ln ρ₀ + s·h) against ρ₀·exp(s·h), a
+/// few ulp). Measured: 1.3e-14 relative in peak g, 1.8e-14 in minimum
+/// altitude. When the top node counted as a kink, a step ended there and
+/// the peak g moved by 2.9e-9 (the tolerance's order, rtol 1e-9), so the
+/// bound 1e-11 separates the two.
+#[test]
+fn table_end_nodes_are_not_kinks() {
+    let mut m = mars2007();
+    m.simulation.rtol = 1e-9;
+    let e = m.exponential;
+    let heights = vec![0.0, 100e3];
+    let densities = heights.iter().map(|&h| e.density_kg_m3 * (-(h - e.reference_altitude_m) / e.scale_height_m).exp()).collect();
+    m.table = Some(acaps_core::atmosphere::Table::new("exponential samples", heights, densities, None, None, None).unwrap());
+    m.set_fidelity(2).unwrap();
+    let exponential = simulate(&m).unwrap().summary;
+    m.set_fidelity(3).unwrap();
+    let table = simulate(&m).unwrap().summary;
+    assert_eq!(table.stats.rhs_evaluations, exponential.stats.rhs_evaluations, "{:?} {:?}", table.stats, exponential.stats);
+    let rel = |a: f64, b: f64| ((a - b) / b).abs();
+    for (what, a, b) in [
+        ("minimum altitude", table.min_altitude_m, exponential.min_altitude_m),
+        ("peak g", table.max_g_load, exponential.max_g_load),
+        ("final speed", table.final_state.speed_m_s, exponential.final_state.speed_m_s),
+    ] {
+        assert!(rel(a, b) < 1e-11, "{what}: {a} (table) against {b} (exponential)");
+    }
+}

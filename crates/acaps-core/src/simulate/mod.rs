@@ -367,7 +367,13 @@ impl<'a> Flight<'a> {
             duration_s: sim.duration_s,
             periapsis_altitude_m: options.periapsis_altitude_m,
             kinks: match dynamics.atmosphere() {
-                crate::atmosphere::Atmosphere::Table(t) => t.altitudes_m().iter().map(|h| (radius + h) / length).collect(),
+                // Interior shell boundaries only: above the top the density
+                // continues with the top shell's scale height, and below the
+                // bottom the flight ends (MODEL.md §4), so neither end is a kink.
+                crate::atmosphere::Atmosphere::Table(t) => {
+                    let h = t.altitudes_m();
+                    h[1..h.len() - 1].iter().map(|h| (radius + h) / length).collect()
+                }
                 _ => Vec::new(),
             },
             kink_overshoot: KINK_OVERSHOOT_PER_SQRT_RTOL * sim.rtol.sqrt(),
