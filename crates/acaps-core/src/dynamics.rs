@@ -185,7 +185,6 @@ impl Forces {
 #[derive(Debug, Clone, Copy)]
 struct Aero {
     density_kg_m3: f64,
-    rho: f64,
     lift: f64,
     drag: f64,
     thrust: f64,
@@ -377,8 +376,17 @@ impl Dynamics {
     /// latitude already done (the right-hand side needs them anyway).
     #[inline]
     fn forces_with(&self, x: &[f64; N], controls: &Controls, sin_phi: f64, cos_phi: f64) -> Forces {
-        let a = self.aero(x, controls);
+        let mut f = self.forces_without_heat(x, controls, sin_phi, cos_phi);
+        f.heat_rate = self.heat_integrand(f.density_kg_m3 * self.inv_reference_density, x[V]);
+        f
+    }
+
+    /// [`Dynamics::forces_with`] but for the heat rate, left 0 for the
+    /// caller to fill (the right-hand side computes it last).
+    #[inline(always)]
+    fn forces_without_heat(&self, x: &[f64; N], controls: &Controls, sin_phi: f64, cos_phi: f64) -> Forces {
         let (g_r, g_phi) = self.gravity.acceleration(x[R], sin_phi, cos_phi);
+        let a = self.aero(x, controls);
         Forces {
             density_kg_m3: a.density_kg_m3,
             lift: a.lift,
@@ -388,7 +396,7 @@ impl Dynamics {
             a_w: a.up * controls.sin_bank,
             g_r,
             g_phi,
-            heat_rate: self.heat_integrand(a.rho, x[V]),
+            heat_rate: 0.0,
             thrust: a.thrust,
             mass_rate: a.mass_rate,
         }
@@ -405,7 +413,6 @@ impl Dynamics {
         // the right-hand side run while the table lookup and its exp do).
         let v2_m = v * v / m;
         let density_kg_m3 = self.atmosphere.density_hinted(altitude_m, &self.shell_hint);
-        let rho = density_kg_m3 * self.inv_reference_density;
         // Mach only for the aerodynamic tables (the hot path skips it otherwise).
         let mach = match self.mach {
             Some(_) => self.mach(altitude_m, v * self.scales.speed_m_s),
@@ -420,7 +427,6 @@ impl Dynamics {
         let mass_rate = if command.thrust_n > 0.0 { -thrust_per_mass * self.g0 / self.exhaust_speed } else { 0.0 };
         Aero {
             density_kg_m3,
-            rho,
             lift,
             drag,
             thrust,
@@ -471,10 +477,19 @@ impl Dynamics {
     #[inline]
     pub fn rhs_forces(&self, x: &[f64; N], controls: &Controls, dx: &mut [f64; N]) -> Forces {
         let (r, phi, v, psi, gamma) = (x[R], x[LAT], x[V], x[PSI], x[GAMMA]);
+        // The order is for the processor, not the reader: the next stage of
+        // the integrator waits on ṙ, v̇, ψ̇, γ̇, whose longest chains are the
+        // sines and cosines, so they come first (then gravity, then the
+        // density); the heat rate (a log and an exp) feeds nothing, so it
+        // comes last and its latency overlaps with the next stage. In the
+        // natural order (latitude, forces with the heat rate, heading,
+        // flight-path angle) one evaluation in a dependent chain took 60 ns
+        // instead of 48 and a Mars 2007 flight 4–6 % longer, with the same
+        // bits (docs/performance.md).
         let (sin_phi, cos_phi) = sin_cos(phi);
-        let f = self.forces_with(x, controls, sin_phi, cos_phi);
-        let (sin_psi, cos_psi) = sin_cos(psi);
         let (sin_g, cos_g) = sin_cos(gamma);
+        let (sin_psi, cos_psi) = sin_cos(psi);
+        let mut f = self.forces_without_heat(x, controls, sin_phi, cos_phi);
         let w = self.omega;
         // Gravity on (u, n, w), MODEL.md §3.
         let g_s = f.g_r * sin_g + f.g_phi * cos_g * sin_psi;
@@ -491,6 +506,9 @@ impl Dynamics {
         dx[GAMMA] = (f.a_n + g_n) / v + (v / r) * cos_g + 2.0 * w * cos_phi * cos_psi
             + w * w * r * cos_phi * (cos_g * cos_phi + sin_g * sin_phi * sin_psi) / v;
         dx[MASS] = f.mass_rate;
+        // Last: nothing else waits for it, so its exp and log overlap with
+        // the next stage.
+        f.heat_rate = self.heat_integrand(f.density_kg_m3 * self.inv_reference_density, v);
         dx[HEAT] = f.heat_rate;
         f
     }
