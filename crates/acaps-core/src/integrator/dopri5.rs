@@ -507,6 +507,11 @@ impl<const N: usize> Dopri5<N> {
     pub fn segment(&self) -> DenseSegment<N> {
         self.segment
     }
+    /// The dense output of the last accepted step, borrowed (no copy).
+    #[inline]
+    pub fn segment_ref(&self) -> &DenseSegment<N> {
+        &self.segment
+    }
 }
 
 /// Outcome of one trial step.

@@ -400,9 +400,10 @@ impl<'a> Flight<'a> {
     }
 
     fn run(&mut self) -> Result<(), SimulationError> {
+        let mut kink_ahead = self.next_kink();
         while self.termination.is_none() {
             let mut t_stop = self.stops.get(self.next_stop).copied().unwrap_or(self.t_end).min(self.t_end);
-            let kink = self.next_kink().filter(|&t_kink| t_kink < t_stop);
+            let kink = kink_ahead.filter(|&t_kink| t_kink < t_stop);
             if let Some(t_kink) = kink {
                 t_stop = t_kink;
             }
@@ -423,6 +424,13 @@ impl<'a> Flight<'a> {
                 let h = self.integ.step_size().abs().max(proposal);
                 let _ = self.integ.propose_step_size(h);
             }
+            // The next step's kink, before this step's bookkeeping: it
+            // depends only on the integrator's state, and the next step
+            // waits on it while the bookkeeping does not. Computed after
+            // the bookkeeping, its chain (square root, divisions) could not
+            // start until the bookkeeping's instructions had issued: a Mars
+            // 2007 flight took 5–6 % longer.
+            kink_ahead = self.next_kink();
             self.after_step()?;
             let t = self.integ.t();
             if self.termination.is_none() {
@@ -438,6 +446,7 @@ impl<'a> Flight<'a> {
                         self.integ
                             .restart(&mut self.system, t, x)
                             .map_err(|source| integrator_error(dynamics, t, &x, source))?;
+                        kink_ahead = self.next_kink();
                     }
                 }
             }
@@ -467,9 +476,10 @@ impl<'a> Flight<'a> {
             return None;
         }
         let (t, x, dx) = (self.integ.t(), self.integ.x(), self.integ.dx());
-        let (r, rdot) = (x[R], dx[R]);
-        let (sin_g, cos_g) = crate::math::sin_cos(x[GAMMA]);
-        let rddot = dx[V] * sin_g + x[V] * cos_g * dx[GAMMA];
+        let (r, rdot, v) = (x[R], dx[R], x[V]);
+        // sin γ = ṙ/v and v cos γ = √(v² − ṙ²) (|γ| < 90°): a division and
+        // a square root in parallel instead of a sine and cosine in series.
+        let rddot = dx[V] * rdot / v + (v * v - rdot * rdot).max(0.0).sqrt() * dx[GAMMA];
         let h = self.integ.step_size().abs();
         // The boundaries strictly below and above (a step that starts on a
         // boundary looks for the neighbouring ones).
@@ -486,7 +496,7 @@ impl<'a> Flight<'a> {
 
     /// Events, outputs and extremes of the step just accepted.
     fn after_step(&mut self) -> Result<(), SimulationError> {
-        let seg = self.integ.segment();
+        let seg = self.integ.segment_ref();
         let t1 = self.integ.t();
         let (xa, xb) = (*self.integ.x_prev(), *self.integ.x());
 
@@ -497,7 +507,7 @@ impl<'a> Flight<'a> {
         let crossing = |level: f64, rising: bool| -> Option<f64> {
             let (ga, gb) = (xa[R] - level, xb[R] - level);
             let crosses = if rising { ga < 0.0 && gb >= 0.0 } else { ga > 0.0 && gb <= 0.0 };
-            crosses.then(|| find_root(&seg, &|_t, x: &[f64; N]| x[R] - level, ga, gb, EVENT_T_TOL))
+            crosses.then(|| find_root(seg, &|_t, x: &[f64; N]| x[R] - level, ga, gb, EVENT_T_TOL))
         };
         if let Some(t) = crossing(self.r_interface, true) {
             cut = Some((t, Termination::AtmosphericExit));
@@ -526,7 +536,7 @@ impl<'a> Flight<'a> {
 
         // Minimum altitude: γ crossing zero upward (MODEL.md §9 needs it).
         if xa[GAMMA] < 0.0 && xb[GAMMA] >= 0.0 {
-            let t = find_root(&seg, &|_t, x: &[f64; N]| x[GAMMA], xa[GAMMA], xb[GAMMA], EVENT_T_TOL);
+            let t = find_root(seg, &|_t, x: &[f64; N]| x[GAMMA], xa[GAMMA], xb[GAMMA], EVENT_T_TOL);
             if t <= t_cut {
                 let h = dynamics.altitude_m(&seg.eval(t));
                 if h < self.min_altitude.1 {
@@ -562,11 +572,11 @@ impl<'a> Flight<'a> {
         // heat-rate integrand there (dQ̄/dt̄ = ρ̄^N v̄^M, MODEL.md §6).
         let f_end = if cut.is_none() { self.integ.dx()[crate::dynamics::HEAT] } else { heat(t_cut, &x_cut) };
         let previous = self.previous_segment.as_ref();
-        self.heat.push(previous, &seg, t_cut, f_end, PEAK_T_TOL, heat);
+        self.heat.push(previous, seg, t_cut, f_end, PEAK_T_TOL, heat);
         let system = &mut self.system;
         let g_end = system.load(t_cut, &x_cut);
-        self.g_load.push(previous, &seg, t_cut, g_end, PEAK_T_TOL, |t, x| system.load(t, x));
-        self.previous_segment = Some(seg);
+        self.g_load.push(previous, seg, t_cut, g_end, PEAK_T_TOL, |t, x| system.load(t, x));
+        self.previous_segment = Some(*seg);
 
         if let Some((t, reason)) = cut {
             self.termination = Some(reason);
