@@ -333,9 +333,12 @@ impl<const N: usize> Dopri5<N> {
             let sc = self.options.atol[i] + self.options.rtol[i] * x[i].abs().max(x_new[i].abs());
             sum += (e / sc) * (e / sc);
         }
-        let err = (sum / N.max(1) as f64).sqrt();
+        // err² (the mean square): err itself is never needed, only ln err
+        // and err ≤ 1, and skipping the square root shortens the chain from
+        // the last stage to the next step's size.
+        let err_sq = sum / N.max(1) as f64;
 
-        if !err.is_finite() {
+        if !err_sq.is_finite() {
             // NaN or ∞ in a stage: shrink hard and retry.
             let component = first_non_finite(&x_new)
                 .or_else(|| first_non_finite(&k7))
@@ -346,15 +349,17 @@ impl<const N: usize> Dopri5<N> {
             return Attempt::NonFinite(component);
         }
 
-        // Stabilised PI control (DOPRI5): fac = err^EXPO1 / err_old^β,
-        // h_new = h · SAFETY / fac, with h_new/h in [FAC_MIN, FAC_MAX].
-        // ln 0 = −∞ gives fac = 0 (then bounded by FAC_MAX), as err^EXPO1 would.
-        let ln_err = err.ln();
-        if err <= 1.0 {
-            let fac_pi = (EXPO1 * ln_err - BETA * self.ln_err_old).exp() / SAFETY;
-            let mut h_new = h.abs() / fac_pi.clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
+        // Stabilised PI control (DOPRI5): h_new = h · SAFETY · err^−EXPO1 ·
+        // err_old^β, with h_new/h in [FAC_MIN, FAC_MAX]. The growth factor is
+        // formed directly (DOPRI5 forms its reciprocal and divides by it):
+        // no division on the way to the next step. ln 0 = −∞ gives an
+        // infinite growth, bounded by FAC_MAX, as err^−EXPO1 would.
+        let ln_err = 0.5 * err_sq.ln();
+        if err_sq <= 1.0 {
+            let growth = SAFETY * (BETA * self.ln_err_old - EXPO1 * ln_err).exp();
+            let mut h_new = h.abs() * growth.clamp(FAC_MIN, FAC_MAX);
             if clipped {
-                h_new = h_new.max(self.h_abs.min(h.abs() / fac_pi));
+                h_new = h_new.max(self.h_abs.min(h.abs() * growth));
             }
             h_new = h_new.min(self.options.max_step);
             if self.rejected_last {
@@ -372,8 +377,7 @@ impl<const N: usize> Dopri5<N> {
             Attempt::Accepted
         } else {
             // Rejected: the plain (non-PI) estimate, shrink by at most 1/FAC_MIN.
-            let fac11 = (EXPO1 * ln_err).exp();
-            self.h_abs = h.abs() / (fac11 / SAFETY).min(1.0 / FAC_MIN);
+            self.h_abs = h.abs() * (SAFETY * (-EXPO1 * ln_err).exp()).max(FAC_MIN);
             self.rejected_last = true;
             self.stats.steps_rejected += 1;
             Attempt::Rejected
