@@ -7,14 +7,49 @@ use crate::integrator::DenseSegment;
 /// *Algorithms for Minimization without Derivatives*, 1973, ch. 5) applied to
 /// −f: the maximum of `f` on `[a, b]`, located to `tol` in t.
 pub(crate) fn maximise(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, tol: f64) -> (f64, f64) {
-    // (3 − √5)/2: the golden-section fraction.
-    const CGOLD: f64 = 0.381_966_011_250_105_1;
-    let (mut a, mut b) = if a < b { (a, b) } else { (b, a) };
-    let mut x = a + CGOLD * (b - a);
-    let (mut w, mut v) = (x, x);
-    let mut fx = -f(x);
-    let (mut fw, mut fv) = (fx, fx);
-    let (mut d, mut e) = (0.0_f64, 0.0_f64);
+    let (a, b) = if a < b { (a, b) } else { (b, a) };
+    let x = a + CGOLD * (b - a);
+    let fx = f(x);
+    brent(f, a, b, (x, fx), (x, fx), (x, fx), 0.0, tol)
+}
+
+/// (3 − √5)/2: the golden-section fraction.
+const CGOLD: f64 = 0.381_966_011_250_105_1;
+
+/// [`maximise`] on a bracket whose three values are already known:
+/// `a < x < b` with f(x) ≥ f(a), f(b). The first step is then the parabola
+/// through the three points, not a golden-section probe that only
+/// rediscovers what the bracket shows (Numerical Recipes' `brent` also
+/// starts from its bracketing triplet).
+pub(crate) fn maximise_bracketed(
+    f: impl FnMut(f64) -> f64,
+    (a, fa): (f64, f64),
+    (x, fx): (f64, f64),
+    (b, fb): (f64, f64),
+    tol: f64,
+) -> (f64, f64) {
+    // The second best point (w) and the third (v) are the ends; the step
+    // before last, e = b − a, lets the first parabolic step be taken.
+    let (w, v) = if fa >= fb { ((a, fa), (b, fb)) } else { ((b, fb), (a, fa)) };
+    brent(f, a, b, (x, fx), w, v, b - a, tol)
+}
+
+/// Brent's iteration for the maximum of f on [a, b] from the best point
+/// `x`, the second best `w` and the previous `w`, `v` (each with its value
+/// of f), `e` being the step before last.
+#[allow(clippy::too_many_arguments)]
+fn brent(
+    mut f: impl FnMut(f64) -> f64,
+    mut a: f64,
+    mut b: f64,
+    (mut x, fx): (f64, f64),
+    (mut w, fw): (f64, f64),
+    (mut v, fv): (f64, f64),
+    e: f64,
+    tol: f64,
+) -> (f64, f64) {
+    let (mut fx, mut fw, mut fv) = (-fx, -fw, -fv);
+    let (mut d, mut e) = (0.0_f64, e);
     // At most 100 iterations: golden section alone shrinks the interval by
     // 0.618 per iteration, so 100 reduce it by 1e-21, beyond any tolerance.
     for _ in 0..100 {
@@ -100,7 +135,6 @@ impl PeakTracker {
         mut f: impl FnMut(f64, &[f64; N]) -> f64,
     ) {
         if self.f_last >= self.f_before && self.f_last > f_end {
-            let start = previous.map_or(segment.t_start(), |p| p.t_start());
             let eval = |t: f64| {
                 let x = match previous {
                     Some(p) if t <= p.t_end() => p.eval(t),
@@ -108,7 +142,18 @@ impl PeakTracker {
                 };
                 f(t, &x)
             };
-            let (t, v) = maximise(eval, start, t_end, t_tol);
+            // The three step ends bracket the maximum (the first step has
+            // no step before it: its own interval then).
+            let (t, v) = match previous {
+                Some(p) if p.t_start() < p.t_end() && p.t_end() < t_end => maximise_bracketed(
+                    eval,
+                    (p.t_start(), self.f_before),
+                    (p.t_end(), self.f_last),
+                    (t_end, f_end),
+                    t_tol,
+                ),
+                _ => maximise(eval, segment.t_start(), t_end, t_tol),
+            };
             if v > self.best.1 {
                 self.best = (t, v);
             }
@@ -123,7 +168,48 @@ impl PeakTracker {
 
 #[cfg(test)]
 mod tests {
-    use super::maximise;
+    use super::{maximise, maximise_bracketed};
+
+    /// From a bracketing triple, the same maximum as from the bare interval
+    /// in no more evaluations: a smooth peak (t·e^(−t), maximum e⁻¹ at
+    /// t = 1) on brackets as lopsided as two steps can make, and a kink.
+    #[test]
+    fn a_known_bracket_saves_evaluations() {
+        let smooth = |t: f64| t * (-t).exp();
+        let mut saved = 0;
+        for (a, x, b) in [(0.2, 0.9, 1.7), (0.5, 1.1, 1.2), (0.95, 1.02, 3.0), (0.7, 0.95, 1.1)] {
+            let mut n_bracket = 0;
+            let (t, v) = maximise_bracketed(
+                |t| {
+                    n_bracket += 1;
+                    smooth(t)
+                },
+                (a, smooth(a)),
+                (x, smooth(x)),
+                (b, smooth(b)),
+                1e-7,
+            );
+            let mut n_plain = 0;
+            let (t0, v0) = maximise(
+                |t| {
+                    n_plain += 1;
+                    smooth(t)
+                },
+                a,
+                b,
+                1e-7,
+            );
+            // Value error ½|f''|δt² ≈ 1e-14 for δt ~ 1e-7 (f'' = −e⁻¹ at 1).
+            assert!((t - 1.0).abs() < 1e-6 && (v - (-1f64).exp()).abs() < 1e-13, "bracket ({a}, {x}, {b}): {t} {v}");
+            assert!((v - v0).abs() < 1e-13 && (t - t0).abs() < 1e-6);
+            assert!(n_bracket <= n_plain, "bracket ({a}, {x}, {b}): {n_bracket} evaluations against {n_plain}");
+            saved += n_plain - n_bracket;
+        }
+        assert!(saved >= 4, "{saved} evaluations saved over four brackets");
+        let kink = |t: f64| -(t - 0.7f64).abs();
+        let (t, v) = maximise_bracketed(kink, (0.0, kink(0.0)), (0.6, kink(0.6)), (1.0, kink(1.0)), 1e-12);
+        assert!((t - 0.7).abs() < 1e-10 && v.abs() < 1e-10, "{t} {v}");
+    }
 
     #[test]
     fn brent_finds_the_maximum_of_a_parabola_and_of_a_kink() {

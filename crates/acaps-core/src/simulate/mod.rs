@@ -235,10 +235,13 @@ impl System<'_> {
 
 /// Root-finding tolerance for events, canonical time (~1e-9 s for Mars).
 const EVENT_T_TOL: f64 = 1e-12;
-/// Tolerance of the peak searches, canonical time: the peaks are flat, so a
-/// time error δt changes the peak value by O(δt²); 1e-9 (~1 µs) is far more
-/// than enough.
-const PEAK_T_TOL: f64 = 1e-9;
+/// Tolerance of the peak searches, canonical time, per √rtol. A time error
+/// δt changes a peak value by ½|f''|δt² = ½f·(δt/T)², T the peak's
+/// curvature time (T ≥ 0.01, ~10 s, for the heat and g pulses of entries
+/// and aerocaptures); δt = 3e-4·√rtol keeps that below 5e-4·rtol of the
+/// value (3e-8, ~30 µs, at rtol 1e-8), so the search costs no accuracy the
+/// trajectory has, and takes fewer evaluations than a fixed 1e-9 did.
+const PEAK_T_TOL_PER_SQRT_RTOL: f64 = 3e-4;
 /// Overshoot past the predicted crossing of a table shell at which a step
 /// is ended, as a fraction of the time to the crossing, per √rtol (see
 /// `Flight::next_kink`): the step's error from straddling the kink by δ
@@ -281,6 +284,8 @@ struct Flight<'a> {
     kinks: Vec<f64>,
     /// Fraction of the time to a kink by which a step ends past it.
     kink_overshoot: f64,
+    /// Time tolerance of the peak searches (canonical).
+    peak_t_tol: f64,
     /// The rotating-frame energy (canonical) below which the vehicle can no
     /// longer reach the interface (see `SimulateOptions::stop_when_trapped`).
     trapped_below: Option<f64>,
@@ -377,6 +382,7 @@ impl<'a> Flight<'a> {
                 _ => Vec::new(),
             },
             kink_overshoot: KINK_OVERSHOOT_PER_SQRT_RTOL * sim.rtol.sqrt(),
+            peak_t_tol: PEAK_T_TOL_PER_SQRT_RTOL * sim.rtol.sqrt(),
             trapped_below: None,
             x0,
             system,
@@ -572,10 +578,10 @@ impl<'a> Flight<'a> {
         // heat-rate integrand there (dQ̄/dt̄ = ρ̄^N v̄^M, MODEL.md §6).
         let f_end = if cut.is_none() { self.integ.dx()[crate::dynamics::HEAT] } else { heat(t_cut, &x_cut) };
         let previous = self.previous_segment.as_ref();
-        self.heat.push(previous, seg, t_cut, f_end, PEAK_T_TOL, heat);
+        self.heat.push(previous, seg, t_cut, f_end, self.peak_t_tol, heat);
         let system = &mut self.system;
         let g_end = system.load(t_cut, &x_cut);
-        self.g_load.push(previous, seg, t_cut, g_end, PEAK_T_TOL, |t, x| system.load(t, x));
+        self.g_load.push(previous, seg, t_cut, g_end, self.peak_t_tol, |t, x| system.load(t, x));
         self.previous_segment = Some(*seg);
 
         if let Some((t, reason)) = cut {
