@@ -23,8 +23,8 @@
 //! cargo bench -p acaps-benches --bench ode_solvers -- --ensemble
 //! ```
 //!
-//! `--ensemble`: the same comparison over 41 entry angles (−10.8° … −9.6°
-//! every 0.03°; every one exits), because one trajectory is a poor sample
+//! `--ensemble`: the same comparison over 121 entry angles (−10.8° … −9.6°
+//! every 0.01°; every one exits), because one trajectory is a poor sample
 //! at tight tolerances: two implementations of the same method take the same steps
 //! until the last bits of a stage differ, and from then on their step
 //! sequences part at random, so which one is "more accurate" at one
@@ -32,7 +32,11 @@
 //! total RHS evaluations and the median time of the whole ensemble, and the
 //! geometric mean over the cases of the apoapsis error at t_end (each case
 //! against its own rtol 1e-12 reference); then ode_solvers' ensemble time at
-//! acaps' accuracy, by log-log interpolation.
+//! acaps' accuracy, by log-log interpolation. Even 41 angles (every 0.03°)
+//! were too few at 1e-9 and 1e-10: three such sets, offset by 0, 0.0075° and
+//! 0.015°, disagreed on which integrator needs fewer evaluations there, and
+//! a change of the step-size controller's rounding alone moved one set's
+//! geometric-mean error by 25 %.
 
 use std::cell::Cell;
 use std::hint::black_box;
@@ -336,7 +340,7 @@ fn json() {
 
 /// Entry angles of the ensemble, deg.
 fn ensemble_angles() -> Vec<f64> {
-    (0..41).map(|k| -10.8 + 0.03 * k as f64).collect()
+    (0..=120).map(|k| -10.8 + 0.01 * k as f64).collect()
 }
 
 /// ln of the geometric mean of `errors` (zeros count as 1e-300).
@@ -366,8 +370,8 @@ fn ensemble() {
     println!("Mars 2007, fidelity 5, lift up, {} entry angles {:?} deg; fixed intervals to each angle's exit time at rtol 1e-12", problems.len(), ensemble_angles());
     println!("time: median wall time of the whole ensemble; error: geometric mean over the cases of |apoapsis at t_end − its rtol-1e-12 value|");
     println!();
-    println!("| rtol | acaps RHS evals | ode_solvers RHS evals | acaps time (µs) | ode_solvers time (µs) | acaps apoapsis err (m, geo. mean) | ode_solvers apoapsis err (m, geo. mean) |");
-    println!("|---|---|---|---|---|---|---|");
+    println!("| rtol | acaps RHS evals | ode_solvers RHS evals | acaps time (µs) | ode_solvers time (µs) | acaps apoapsis err (m, geo. mean) | ode_solvers apoapsis err (m, geo. mean) | error ratio acaps/ode_solvers, paired (geo. mean × / ÷ its standard error) |");
+    println!("|---|---|---|---|---|---|---|---|");
     let mut acaps_points = Vec::new();
     let mut peer_points = Vec::new();
     for rtol in RTOLS {
@@ -375,9 +379,25 @@ fn ensemble() {
         let o: Vec<Run> = problems.iter().map(|p| p.ode_solvers(rtol)).collect();
         let ta = median_time(|| problems.iter().map(|p| p.acaps(rtol).x[R]).sum::<f64>());
         let to = median_time(|| problems.iter().map(|p| p.ode_solvers(rtol).x[R]).sum::<f64>());
-        let (ea, eo) = (ln_geometric_mean(&apoapsis_errors(&a)).exp(), ln_geometric_mean(&apoapsis_errors(&o)).exp());
+        let (errors_a, errors_o) = (apoapsis_errors(&a), apoapsis_errors(&o));
+        let (ea, eo) = (ln_geometric_mean(&errors_a).exp(), ln_geometric_mean(&errors_o).exp());
+        // The paired statistic: per case ln(err_acaps / err_ode_solvers),
+        // its mean and the standard error of that mean (is a difference
+        // systematic, or the scatter of step sequences that part at random?).
+        let ln_ratios: Vec<f64> = errors_a.iter().zip(&errors_o).map(|(x, y)| x.max(1e-300).ln() - y.max(1e-300).ln()).collect();
+        let n = ln_ratios.len() as f64;
+        let mean = ln_ratios.iter().sum::<f64>() / n;
+        let sd = (ln_ratios.iter().map(|r| (r - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
         let evals = |runs: &[Run]| runs.iter().map(|r| r.rhs_evaluations).sum::<usize>();
-        println!("| {rtol:.0e} | {} | {} | {:.1} | {:.1} | {ea:.3e} | {eo:.3e} |", evals(&a), evals(&o), ta * 1e6, to * 1e6);
+        println!(
+            "| {rtol:.0e} | {} | {} | {:.1} | {:.1} | {ea:.3e} | {eo:.3e} | {:.3} ×/÷ {:.3} |",
+            evals(&a),
+            evals(&o),
+            ta * 1e6,
+            to * 1e6,
+            mean.exp(),
+            (sd / n.sqrt()).exp()
+        );
         acaps_points.push((ea, ta, evals(&a)));
         peer_points.push((eo, to, evals(&o)));
     }
