@@ -195,6 +195,43 @@ fn ballistic_entry_matches_allen_eggers() {
     assert!(worst < 1e-4, "worst V(h) relative error {worst:e}");
 }
 
+/// The peak searches converge whatever the canonical time unit R/√(μ/R):
+/// here 8.1e6 s (Earth's radius, 1e-8 of its μ: a vehicle that gravity
+/// hardly bends, like the Allen & Eggers case). A search tolerance fixed in
+/// canonical time (1e-9, ~1 µs on Mars) is 8 ms here, as wide as the steps
+/// searched: the search stopped at its first probe, 2.7 ms from the
+/// maximum, and the peak g came out 4.5e-9 low (measured; so did a
+/// tolerance of 3e-4·√rtol canonical). The tolerance is now a fraction of
+/// the searched steps: 2e-13. Reference: the vertex of the parabola through
+/// the 1 ms samples 20 ms either side of the best one (its error
+/// ~(20 ms/T)⁴ ≈ 1e-13, T ≈ 29 s this pulse's curvature time); the bound
+/// 1e-10 is far above that and far below the coarse searches' 4.5e-9.
+#[test]
+fn peak_search_converges_in_any_time_unit() {
+    let m = mission(
+        "radius_m = 6.378e6\nmu_m3_s2 = 3.986e6",
+        "exponential = { density_kg_m3 = 1.225, reference_altitude_m = 0.0, scale_height_m = 7200.0 }",
+        "mass_kg = 300.0\narea_m2 = 1.0\ncl = 0.0\ncd = 1.0\nnose_radius_m = 1.0\n[heating]\ncoefficient = 1.7623e-4\ndensity_exponent = 0.5\nvelocity_exponent = 3.0",
+        "altitude_m = 120e3\nlatitude_deg = 0.0\nlongitude_deg = 0.0\nspeed_m_s = 7500.0\nflight_path_angle_deg = -5.0\nheading_deg = 90.0",
+        "fidelity = 1\nduration_s = 140.0\ninterface_altitude_m = 130e3\noutput_step_s = 0.001\nrtol = 1e-10",
+    );
+    let t = run(&m);
+    let best = t.samples.iter().map(|s| s.g_load).fold(f64::NEG_INFINITY, f64::max);
+    let k = t.samples.iter().position(|s| s.g_load == best).unwrap();
+    let (y0, y1, y2) = (t.samples[k - 20].g_load, best, t.samples[k + 20].g_load);
+    let offset = 0.5 * (y0 - y2) / (y0 - 2.0 * y1 + y2); // in units of 20 ms
+    let vertex = y1 - 0.25 * (y0 - y2) * offset;
+    let peak = t.summary.max_g_load;
+    let rel = (peak - vertex) / vertex;
+    println!(
+        "peak g {peak:.12} at {:.6} s; parabola vertex {vertex:.12} at {:.6} s; relative {rel:.2e}",
+        t.summary.time_of_max_g_load_s,
+        t.samples[k].time_s + 0.02 * offset
+    );
+    assert!(peak >= best, "peak {peak} below the best sample {best}");
+    assert!(rel.abs() < 1e-10, "peak {peak} against the parabola's vertex {vertex}: {rel:e}");
+}
+
 const EARTH: &str = "radius_m = 6378.137e3\nmu_m3_s2 = 3.986004418e14";
 const EARTH_EXPONENTIAL: &str = "exponential = { density_kg_m3 = 1.225, reference_altitude_m = 0.0, scale_height_m = 7200.0 }";
 const EARTH_HEATING: &str = "[heating]\ncoefficient = 1.7623e-4\ndensity_exponent = 0.5\nvelocity_exponent = 3.0";

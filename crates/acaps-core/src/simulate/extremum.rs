@@ -125,16 +125,21 @@ impl PeakTracker {
     /// Reports the step `segment` (possibly cut at `t_end` by a terminal
     /// event) whose end value is `f_end`, after the step `previous` (None
     /// for the first); `f` evaluates the output from a time and a state.
+    /// The maximum is located in time to `t_tol_rel` times the searched
+    /// interval (the two steps): a tolerance in the steps' own scale, which
+    /// follows the peak's, whatever the canonical time unit.
     pub fn push<const N: usize>(
         &mut self,
         previous: Option<&DenseSegment<N>>,
         segment: &DenseSegment<N>,
         t_end: f64,
         f_end: f64,
-        t_tol: f64,
+        t_tol_rel: f64,
         mut f: impl FnMut(f64, &[f64; N]) -> f64,
     ) {
         if self.f_last >= self.f_before && self.f_last > f_end {
+            let start = previous.map_or(segment.t_start(), |p| p.t_start());
+            let t_tol = t_tol_rel * (t_end - start).abs();
             let eval = |t: f64| {
                 let x = match previous {
                     Some(p) if t <= p.t_end() => p.eval(t),

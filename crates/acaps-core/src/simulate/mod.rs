@@ -233,15 +233,22 @@ impl System<'_> {
     }
 }
 
-/// Root-finding tolerance for events, canonical time (~1e-9 s for Mars).
-const EVENT_T_TOL: f64 = 1e-12;
-/// Tolerance of the peak searches, canonical time, per √rtol. A time error
+/// Root-finding tolerance for events, as a fraction of the step (~1 ns for
+/// the ~10 s steps of a Mars pass). Relative to the step rather than in
+/// canonical time, whose unit ranges from ~10³ s (Mars) to 2.5e10 s (the
+/// no-gravity planet of the Allen & Eggers test).
+const EVENT_T_TOL_PER_STEP: f64 = 1e-10;
+/// Tolerance of the peak searches, as a fraction of the searched interval
+/// W (the two steps around the discrete maximum), per √rtol. A time error
 /// δt changes a peak value by ½|f''|δt² = ½f·(δt/T)², T the peak's
-/// curvature time (T ≥ 0.01, ~10 s, for the heat and g pulses of entries
-/// and aerocaptures); δt = 3e-4·√rtol keeps that below 5e-4·rtol of the
-/// value (3e-8, ~30 µs, at rtol 1e-8), so the search costs no accuracy the
-/// trajectory has, and takes fewer evaluations than a fixed 1e-9 did.
-const PEAK_T_TOL_PER_SQRT_RTOL: f64 = 3e-4;
+/// curvature time; the steps there are no longer than ~T (the solution
+/// varies on that scale), so W ≤ 2T and δt = 1e-2·√rtol·W keeps the error
+/// below 2e-4·rtol of the value: the search costs no accuracy the
+/// trajectory has (δt ≈ 10 µs on Mars 2007 at rtol 1e-8). Relative to the
+/// steps, not in canonical time: the canonical unit R/√(μ/R) is ~950 s for
+/// Mars but 2.5e10 s for the no-gravity planet of the Allen & Eggers test,
+/// where a fixed canonical tolerance was wider than the search interval.
+const PEAK_T_TOL_PER_SQRT_RTOL: f64 = 1e-2;
 /// Overshoot past the predicted crossing of a table shell at which a step
 /// is ended, as a fraction of the time to the crossing, per √rtol (see
 /// `Flight::next_kink`): the step's error from straddling the kink by δ
@@ -284,7 +291,7 @@ struct Flight<'a> {
     kinks: Vec<f64>,
     /// Fraction of the time to a kink by which a step ends past it.
     kink_overshoot: f64,
-    /// Time tolerance of the peak searches (canonical).
+    /// Time tolerance of the peak searches, as a fraction of the interval.
     peak_t_tol: f64,
     /// The rotating-frame energy (canonical) below which the vehicle can no
     /// longer reach the interface (see `SimulateOptions::stop_when_trapped`).
@@ -505,6 +512,7 @@ impl<'a> Flight<'a> {
         let seg = self.integ.segment_ref();
         let t1 = self.integ.t();
         let (xa, xb) = (*self.integ.x_prev(), *self.integ.x());
+        let event_t_tol = EVENT_T_TOL_PER_STEP * (t1 - self.integ.t_prev()).abs();
 
         // Terminal events: exit (r rising through the interface), impact
         // (r falling through the surface), leaving the table's range.
@@ -513,7 +521,7 @@ impl<'a> Flight<'a> {
         let crossing = |level: f64, rising: bool| -> Option<f64> {
             let (ga, gb) = (xa[R] - level, xb[R] - level);
             let crosses = if rising { ga < 0.0 && gb >= 0.0 } else { ga > 0.0 && gb <= 0.0 };
-            crosses.then(|| find_root(seg, &|_t, x: &[f64; N]| x[R] - level, ga, gb, EVENT_T_TOL))
+            crosses.then(|| find_root(seg, &|_t, x: &[f64; N]| x[R] - level, ga, gb, event_t_tol))
         };
         if let Some(t) = crossing(self.r_interface, true) {
             cut = Some((t, Termination::AtmosphericExit));
@@ -542,7 +550,7 @@ impl<'a> Flight<'a> {
 
         // Minimum altitude: γ crossing zero upward (MODEL.md §9 needs it).
         if xa[GAMMA] < 0.0 && xb[GAMMA] >= 0.0 {
-            let t = find_root(seg, &|_t, x: &[f64; N]| x[GAMMA], xa[GAMMA], xb[GAMMA], EVENT_T_TOL);
+            let t = find_root(seg, &|_t, x: &[f64; N]| x[GAMMA], xa[GAMMA], xb[GAMMA], event_t_tol);
             if t <= t_cut {
                 let h = dynamics.altitude_m(&seg.eval(t));
                 if h < self.min_altitude.1 {
