@@ -369,20 +369,14 @@ impl Dynamics {
     #[inline]
     pub fn forces_controls(&self, x: &[f64; N], controls: &Controls) -> Forces {
         let (sin_phi, cos_phi) = sin_cos(x[LAT]);
-        self.forces_with(x, controls, sin_phi, cos_phi)
-    }
-
-    /// [`Dynamics::forces`] with the trigonometry of the controls and of the
-    /// latitude already done (the right-hand side needs them anyway).
-    #[inline]
-    fn forces_with(&self, x: &[f64; N], controls: &Controls, sin_phi: f64, cos_phi: f64) -> Forces {
         let mut f = self.forces_without_heat(x, controls, sin_phi, cos_phi);
         f.heat_rate = self.heat_integrand(f.density_kg_m3 * self.inv_reference_density, x[V]);
         f
     }
 
-    /// [`Dynamics::forces_with`] but for the heat rate, left 0 for the
-    /// caller to fill (the right-hand side computes it last).
+    /// The forces with the latitude's trigonometry already done, but for the
+    /// heat rate, left 0 for the caller to fill (the right-hand side
+    /// computes it last).
     #[inline(always)]
     fn forces_without_heat(&self, x: &[f64; N], controls: &Controls, sin_phi: f64, cos_phi: f64) -> Forces {
         let (g_r, g_phi) = self.gravity.acceleration(x[R], sin_phi, cos_phi);

@@ -201,11 +201,8 @@ impl System<'_> {
 impl OdeSystem<N> for System<'_> {
     #[inline]
     fn rhs(&mut self, t: f64, x: &[f64; N], dx: &mut [f64; N]) {
-        let command = self.command(t, x);
-        if command != self.controls.command {
-            self.controls = Controls::new(command);
-        }
-        let f = self.dynamics.rhs_forces(x, &self.controls, dx);
+        let dynamics = self.dynamics;
+        let f = dynamics.rhs_forces(x, self.controls_at(t, x), dx);
         self.last_x = *x;
         self.last_accel = [f.a_s, f.a_n, f.a_w];
     }

@@ -91,8 +91,8 @@ sample_columns! {
 }
 
 /// Computes every post-flight variable at canonical time `t` and state `x`
-/// under `command` (MODEL.md §6). The forces come from
-/// [`Dynamics::forces`], the same function the right-hand side uses.
+/// under `controls` (MODEL.md §6). The forces come from
+/// [`Dynamics::forces_controls`], whose formulas the right-hand side uses.
 pub(crate) fn sample(dynamics: &Dynamics, t: f64, x: &[f64; N], controls: &Controls) -> Sample {
     let command = &controls.command;
     let s = dynamics.scales();
