@@ -416,9 +416,15 @@ impl Dynamics {
         let k = density_kg_m3 * self.half_area * v2_m;
         let (lift, drag) = (k * cl, k * cd);
         // T/(M g₀) → canonical acceleration T/m: × g₀R/V² / m̄ (MODEL.md §5).
-        let thrust_per_mass = command.thrust_n / (self.scales.mass_kg * STANDARD_GRAVITY_M_S2);
-        let thrust = thrust_per_mass * self.g0 / m;
-        let mass_rate = if command.thrust_n > 0.0 { -thrust_per_mass * self.g0 / self.exhaust_speed } else { 0.0 };
+        // Unpowered flight (the usual case) skips the divisions, whose
+        // result would be 0.
+        let (thrust, mass_rate) = if command.thrust_n == 0.0 {
+            (0.0, 0.0)
+        } else {
+            let thrust_per_mass = command.thrust_n / (self.scales.mass_kg * STANDARD_GRAVITY_M_S2);
+            let mass_rate = if command.thrust_n > 0.0 { -thrust_per_mass * self.g0 / self.exhaust_speed } else { 0.0 };
+            (thrust_per_mass * self.g0 / m, mass_rate)
+        };
         Aero {
             density_kg_m3,
             lift,

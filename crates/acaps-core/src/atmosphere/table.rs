@@ -92,10 +92,9 @@ pub struct Table {
     pub name: String,
     /// Shell altitudes, m, strictly increasing, at least two.
     altitudes_m: Vec<f64>,
-    /// ln ρ at each shell.
-    ln_density: Vec<f64>,
-    /// d(ln ρ)/dh of each shell `[h_i, h_{i+1}]` (= −1/H_i), 1/m; one fewer than shells.
-    ln_density_slope: Vec<f64>,
+    /// What a density lookup needs of each shell `[h_i, h_{i+1}]`, in one
+    /// place; one fewer than the nodes.
+    shells: Vec<Shell>,
     /// Densities as given, kg/m³ (returned exactly at the nodes).
     densities_kg_m3: Vec<f64>,
     /// Lower bound of extrapolated densities: min([`DENSITY_FLOOR_KG_M3`], smallest density).
@@ -103,6 +102,23 @@ pub struct Table {
     temperatures_k: Option<Vec<f64>>,
     pressures_pa: Option<Vec<f64>>,
     speeds_of_sound_m_s: Option<Vec<f64>>,
+}
+
+/// One shell `[h_i, h_{i+1}]` for the density lookup: the altitudes it
+/// covers, its bottom node's values and its slope, side by side so that a
+/// lookup reads one record (derived from the columns in [`Table::new`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Shell {
+    /// Altitudes `locate` assigns to this shell: `[from_m, to_m)`, with
+    /// −∞ for the bottom shell and +∞ for the top one (which extrapolate).
+    from_m: f64,
+    to_m: f64,
+    /// h_i, m, and ρ_i (kg/m³) and ln ρ_i there.
+    bottom_m: f64,
+    bottom_density_kg_m3: f64,
+    ln_bottom_density: f64,
+    /// d(ln ρ)/dh (= −1/H_i), 1/m.
+    ln_density_slope: f64,
 }
 
 /// Where an altitude falls: shell index `k` (0 ≤ k ≤ n − 2) and the offset
@@ -201,8 +217,15 @@ impl Table {
             }
         }
         let ln_density: Vec<f64> = densities_kg_m3.iter().map(|r| r.ln()).collect();
-        let ln_density_slope = (0..n - 1)
-            .map(|i| (ln_density[i + 1] - ln_density[i]) / (altitudes_m[i + 1] - altitudes_m[i]))
+        let shells = (0..n - 1)
+            .map(|i| Shell {
+                from_m: if i == 0 { f64::NEG_INFINITY } else { altitudes_m[i] },
+                to_m: if i == n - 2 { f64::INFINITY } else { altitudes_m[i + 1] },
+                bottom_m: altitudes_m[i],
+                bottom_density_kg_m3: densities_kg_m3[i],
+                ln_bottom_density: ln_density[i],
+                ln_density_slope: (ln_density[i + 1] - ln_density[i]) / (altitudes_m[i + 1] - altitudes_m[i]),
+            })
             .collect();
         let floor_kg_m3 = densities_kg_m3
             .iter()
@@ -210,8 +233,7 @@ impl Table {
         Ok(Self {
             name,
             altitudes_m,
-            ln_density,
-            ln_density_slope,
+            shells,
             densities_kg_m3,
             floor_kg_m3,
             temperatures_k,
@@ -365,35 +387,36 @@ impl Table {
     /// result is identical to `density` (same shell, same formula).
     #[inline]
     pub fn density_hinted(&self, altitude_m: f64, hint: &std::cell::Cell<usize>) -> f64 {
-        let h = &self.altitudes_m;
-        let last = h.len() - 2;
-        let k = hint.get().min(last);
-        // The shell `locate` picks: the last k with h[k] ≤ h (k ≥ 1), else 0,
-        // and at most the last shell.
-        let fits = (k == 0 || h[k] <= altitude_m) && (k == last || altitude_m < h[k + 1]);
-        let p = if fits {
-            Position { shell: k, offset_m: altitude_m - h[k], weight: 0.0 }
-        } else {
-            let p = self.locate(altitude_m);
-            hint.set(p.shell);
-            p
+        // The hinted shell if it is the one `locate` picks (its range
+        // `[from, to)` holds the altitude), else the search's.
+        let shell = match self.shells.get(hint.get()) {
+            Some(s) if s.from_m <= altitude_m && altitude_m < s.to_m => s,
+            _ => {
+                let k = self.locate(altitude_m).shell;
+                hint.set(k);
+                &self.shells[k]
+            }
         };
-        self.density_at(p)
+        Self::shell_density(shell, altitude_m - shell.bottom_m, self.floor_kg_m3)
     }
 
     #[inline]
     fn density_at(&self, p: Position) -> f64 {
-        if p.offset_m == 0.0 {
+        Self::shell_density(&self.shells[p.shell], p.offset_m, self.floor_kg_m3)
+    }
+
+    /// exp(ln ρ_i + s_i·offset) in `shell`, `offset_m` above its bottom node.
+    #[inline]
+    fn shell_density(shell: &Shell, offset_m: f64, floor_kg_m3: f64) -> f64 {
+        if offset_m == 0.0 {
             // Exactly on a node: the tabulated value, not exp(ln ρ).
-            return self.densities_kg_m3[p.shell];
+            return shell.bottom_density_kg_m3;
         }
         // A plain multiply-add (not `f64::mul_add`, which is a slow libm call on
         // targets built without FMA).
         // Inside the table the value is ≥ the smallest density ≥ the floor, so
         // the `max` only acts on extrapolation far above the top.
-        (self.ln_density[p.shell] + self.ln_density_slope[p.shell] * p.offset_m)
-            .exp()
-            .max(self.floor_kg_m3)
+        (shell.ln_bottom_density + shell.ln_density_slope * offset_m).exp().max(floor_kg_m3)
     }
 
     #[inline]

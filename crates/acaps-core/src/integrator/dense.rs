@@ -16,7 +16,8 @@
 use super::tableau::{D1, D3, D4, D5, D6, D7};
 
 /// The continuous extension of one accepted step, valid on
-/// `[t_start, t_end]` (Copy: cheap to keep).
+/// `[t_start, t_end]` (Copy: cheap to keep). `t_end` is the step's end, or
+/// a little past it for a step extended by [`super::Dopri5::extend`].
 ///
 /// ```
 /// use acaps_core::integrator::{Dopri5, OdeSystem, Options};
@@ -36,7 +37,8 @@ use super::tableau::{D1, D3, D4, D5, D6, D7};
 pub struct DenseSegment<const N: usize> {
     t_start: f64,
     t_end: f64,
-    /// `t_end − t_start` (θ = (t − t_start)/h, so θ(t_end) = 1 exactly).
+    /// The step, `t_end − t_start` as built (θ = (t − t_start)/h, so
+    /// θ = 1 exactly at the step's end; above 1 on an extension).
     h: f64,
     /// The coefficients r0..r4 (see the module doc).
     r: [[f64; N]; 5],
@@ -90,6 +92,19 @@ impl<const N: usize> DenseSegment<N> {
             h: t_end - t_start,
             r,
         }
+    }
+
+    /// Extends the segment's range to `t_end` (a little past the step's
+    /// end: the polynomial is unchanged, so it is extrapolated there).
+    #[inline]
+    pub(super) fn extend_to(&mut self, t_end: f64) {
+        self.t_end = t_end;
+    }
+
+    /// The step's size, as built (`t_end − t_start` unless extended).
+    #[inline]
+    pub(super) fn step(&self) -> f64 {
+        self.h
     }
 
     /// The state at `t_start` (r0).

@@ -7,8 +7,8 @@
 //! [`Dopri5::new`] makes 1 call (f(t0, x0)) plus 1 for the initial step
 //! selection when `initial_step` is `None`; every step attempt (accepted or
 //! rejected) makes 6 (stages 2–7, FSAL reuses stage 7 as the next stage 1);
-//! [`Dopri5::restart`] makes 1. Hence
-//! `rhs_evaluations = 6·(accepted + rejected) + 1 + [hinit] + restarts`.
+//! [`Dopri5::restart`] and [`Dopri5::extend`] make 1 each. Hence
+//! `rhs_evaluations = 6·(accepted + rejected) + 1 + [hinit] + restarts + extensions`.
 
 use super::hinit::hinit;
 use super::tableau::*;
@@ -38,6 +38,14 @@ const UNDERFLOW_ULPS: f64 = 10.0;
 /// Shrink factor after a step whose trial produced a non-finite state or
 /// derivative (the smallest allowed ratio, [`FAC_MIN`]).
 const NONFINITE_SHRINK: f64 = FAC_MIN;
+/// Longest extension of a step by its continuous extension
+/// ([`Dopri5::extend`]), as a fraction of the step. The interpolant matches
+/// the new state and its derivative at the step's end (Hermite), so
+/// extrapolating it by ε·h departs from the solution through the new state
+/// by ≈ ½(εh)²·δx'', δx'' the interpolant's O(h³) error in the second
+/// derivative: O(ε²) of the interpolant's own error inside the step, which
+/// is of the order of the tolerance. At 5 % that is a few 1e-3 of it.
+pub const MAX_EXTENSION: f64 = 0.05;
 
 /// Work counters.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -186,6 +194,8 @@ impl<const N: usize> Dopri5<N> {
     /// DOPRI5 does; this landing step may exceed `max_step` by < 1 %). When
     /// the step lands on `t_stop`, `t()` is `t_stop` exactly, and the next
     /// proposal is not reduced because of the shortening (see `attempt`).
+    /// The last call of `system.rhs` in a step that returns `Ok` is at the
+    /// new `(t(), x())`: the FSAL stage, whose derivative is `dx()`.
     ///
     /// If `t() == t_stop` already, this is a no-op: `Ok(())`, and the last
     /// step (`t_prev`, `dense`) is unchanged. A `t_stop` behind `t()` (against
@@ -419,6 +429,68 @@ impl<const N: usize> Dopri5<N> {
         self.x = x;
         self.dx = dx;
         self.segment = DenseSegment::point(t, x);
+        Ok(())
+    }
+
+    /// Extends the last accepted step to `t_new`, at most
+    /// [`MAX_EXTENSION`] of the step past its end, by its continuous
+    /// extension: the state becomes the interpolant at `t_new` and f is
+    /// evaluated there (1 evaluation). For a driver that must stop just past
+    /// a point lying a sliver beyond the step's end (a kink of the
+    /// right-hand side), which a separate step would reach at the cost of
+    /// six evaluations. Afterwards `t() == t_new` and the dense output
+    /// covers the extended step; the step size proposal is unchanged.
+    ///
+    /// `t_new == t()` is a no-op. Errors: [`IntegratorError::InvalidOption`]
+    /// (field `t_new`) for a `t_new` behind `t()`, beyond the allowed
+    /// extension (always, after a restart: there is no step to extend) or
+    /// non-finite; [`IntegratorError::NonFiniteState`] if the new state or
+    /// its derivative is not finite. The solver is unchanged on error.
+    ///
+    /// ```
+    /// use acaps_core::integrator::{Dopri5, OdeSystem, Options};
+    /// struct Decay;
+    /// impl OdeSystem<1> for Decay {
+    ///     fn rhs(&mut self, _t: f64, x: &[f64; 1], dx: &mut [f64; 1]) { dx[0] = -x[0]; }
+    /// }
+    /// let mut ode = Decay;
+    /// let mut solver = Dopri5::new(&mut ode, 0.0, [1.0], 1.0, Options::uniform(1e-10, 1e-12))?;
+    /// solver.step(&mut ode, 1.0)?;
+    /// let (t, h) = (solver.t(), solver.t() - solver.t_prev());
+    /// solver.extend(&mut ode, t + 0.02 * h)?;
+    /// assert_eq!(solver.t(), t + 0.02 * h);
+    /// assert!((solver.x()[0] - (-solver.t()).exp()).abs() < 1e-10);
+    /// // 2 % + 4 % of the step is more than MAX_EXTENSION (5 %).
+    /// assert!(solver.extend(&mut ode, t + 0.06 * h).is_err());
+    /// # Ok::<(), acaps_core::integrator::IntegratorError>(())
+    /// ```
+    pub fn extend<S: OdeSystem<N>>(&mut self, system: &mut S, t_new: f64) -> Result<(), IntegratorError> {
+        let reach = (t_new - self.t) * self.dir;
+        if reach == 0.0 {
+            return Ok(());
+        }
+        // Measured from the step's start, so that repeated extensions
+        // together stay within the bound (give or take the rounding of t).
+        let from_start = (t_new - self.segment.t_start()) * self.dir;
+        let bound = (1.0 + MAX_EXTENSION) * self.segment.step().abs() + 4.0 * f64::EPSILON * t_new.abs();
+        if !(reach > 0.0 && from_start <= bound) {
+            return Err(IntegratorError::InvalidOption {
+                field: "t_new",
+                value: t_new,
+                allowed: "must be ahead of t, the step extended by at most MAX_EXTENSION (5 %) of its size",
+            });
+        }
+        let x = self.segment.eval(t_new);
+        let mut dx = [0.0; N];
+        system.rhs(t_new, &x, &mut dx);
+        self.stats.rhs_evaluations += 1;
+        if let Some(component) = first_non_finite(&x).or_else(|| first_non_finite(&dx)) {
+            return Err(IntegratorError::NonFiniteState { t: t_new, component });
+        }
+        self.segment.extend_to(t_new);
+        self.t = t_new;
+        self.x = x;
+        self.dx = dx;
         Ok(())
     }
 

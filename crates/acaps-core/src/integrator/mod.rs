@@ -21,7 +21,7 @@ mod options;
 mod tableau;
 
 pub use dense::DenseSegment;
-pub use dopri5::{Dopri5, Stats};
+pub use dopri5::{Dopri5, Stats, MAX_EXTENSION};
 pub use events::{find_root, integrate, Direction, Event, EventHit, Solution};
 pub use options::Options;
 

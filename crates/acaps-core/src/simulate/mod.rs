@@ -26,7 +26,7 @@ use crate::dynamics::{Controls, Dynamics, Forces, GAMMA, LAT, N, R, V};
 use crate::guidance::{
     Command, ConstantGuidance, Guidance, GuidanceDerived, GuidanceInput, GuidanceRate, ScheduledGuidance,
 };
-use crate::integrator::{find_root, DenseSegment, Dopri5, IntegratorError, OdeSystem, Options};
+use crate::integrator::{find_root, DenseSegment, Dopri5, IntegratorError, OdeSystem, Options, MAX_EXTENSION};
 use crate::mission::{GuidanceSpec, Mission, MissionError};
 use crate::STANDARD_GRAVITY_M_S2;
 use extremum::PeakTracker;
@@ -170,21 +170,31 @@ struct System<'a> {
     guidance: &'a mut dyn Guidance,
     /// The command in force when it does not depend on the state: a
     /// periodic law's held command, or a constant law's (None: the law is
-    /// called at each evaluation).
+    /// called at each evaluation). Set through [`System::hold`], which
+    /// keeps `controls` in step with it.
     held: Option<Command>,
     /// Canonical time unit, s.
     time_s: f64,
     /// The last command with its trigonometry, reused while it is unchanged
-    /// (always, for constant and held commands).
+    /// (always, for constant and held commands: then it is the held one).
     controls: Controls,
-    /// The state of the last evaluation and its non-gravitational
-    /// acceleration (a_s, a_n, a_w): at a step end the last evaluation is
-    /// the FSAL one at the new state, so its g-load needs no new evaluation.
-    last_x: [f64; N],
+    /// The non-gravitational acceleration (a_s, a_n, a_w) of the last
+    /// evaluation: after an accepted step that is the FSAL one, at the new
+    /// state ([`Dopri5::step`]), so the step end's g-load needs no new
+    /// evaluation.
     last_accel: [f64; 3],
 }
 
 impl System<'_> {
+    /// Holds `command` (None: call the law at each evaluation), its
+    /// trigonometry done once here rather than checked at each evaluation.
+    fn hold(&mut self, command: Option<Command>) {
+        self.held = command;
+        if let Some(c) = command {
+            self.controls = Controls::new(c);
+        }
+    }
+
     /// The command in force at canonical time `t` and state `x`.
     #[inline]
     fn command(&mut self, t: f64, x: &[f64; N]) -> Command {
@@ -203,30 +213,35 @@ impl OdeSystem<N> for System<'_> {
     fn rhs(&mut self, t: f64, x: &[f64; N], dx: &mut [f64; N]) {
         let dynamics = self.dynamics;
         let f = dynamics.rhs_forces(x, self.controls_at(t, x), dx);
-        self.last_x = *x;
         self.last_accel = [f.a_s, f.a_n, f.a_w];
     }
 }
 
 impl System<'_> {
-    /// The controls in force at (t, x), their trigonometry cached.
+    /// The controls in force at (t, x), their trigonometry cached (a held
+    /// command's are already in place).
+    #[inline]
     fn controls_at(&mut self, t: f64, x: &[f64; N]) -> &Controls {
-        let c = self.command(t, x);
-        if c != self.controls.command {
-            self.controls = Controls::new(c);
+        if self.held.is_none() {
+            let c = self.command(t, x);
+            if c != self.controls.command {
+                self.controls = Controls::new(c);
+            }
         }
         &self.controls
     }
 
-    /// The g-load integrand (canonical |a|) at (t, x): from the last
-    /// evaluation when it was at exactly this state, else evaluated.
+    /// The g-load integrand (canonical |a|) at (t, x).
     fn load(&mut self, t: f64, x: &[f64; N]) -> f64 {
-        if *x == self.last_x {
-            let [a_s, a_n, a_w] = self.last_accel;
-            return Forces::magnitude(a_s, a_n, a_w);
-        }
         let dynamics = self.dynamics;
         dynamics.load(x, self.controls_at(t, x))
+    }
+
+    /// The g-load integrand of the last evaluation (after an accepted step:
+    /// at the step's end).
+    fn last_load(&self) -> f64 {
+        let [a_s, a_n, a_w] = self.last_accel;
+        Forces::magnitude(a_s, a_n, a_w)
     }
 }
 
@@ -286,6 +301,9 @@ struct Flight<'a> {
     periapsis_altitude_m: Option<f64>,
     /// Radii (canonical) of the kinks of the density model, ascending.
     kinks: Vec<f64>,
+    /// Index of the first kink above the current radius (`kinks.len()` if
+    /// none): the search starts from where the last one ended.
+    kink_above: usize,
     /// Fraction of the time to a kink by which a step ends past it.
     kink_overshoot: f64,
     /// Time tolerance of the peak searches, as a fraction of the interval.
@@ -328,14 +346,13 @@ impl<'a> Flight<'a> {
             held: None,
             time_s: tau,
             controls: Controls::new(Command::default()),
-            last_x: [f64::NAN; N],
             last_accel: [0.0; 3],
         };
-        if periodic.is_some() {
-            system.held = Some(periodic_command(&mut system, 0.0, &x0, &Command::default()));
-        } else {
-            system.held = system.guidance.constant();
-        }
+        let held = match periodic {
+            Some(_) => Some(periodic_command(&mut system, 0.0, &x0, &Command::default())),
+            None => system.guidance.constant(),
+        };
+        system.hold(held);
         // atol = rtol on every component: the canonical state is O(1).
         let mut options_i = Options::uniform(sim.rtol, sim.rtol);
         options_i.max_steps = 1_000_000;
@@ -387,6 +404,7 @@ impl<'a> Flight<'a> {
             },
             kink_overshoot: KINK_OVERSHOOT_PER_SQRT_RTOL * sim.rtol.sqrt(),
             peak_t_tol: PEAK_T_TOL_PER_SQRT_RTOL * sim.rtol.sqrt(),
+            kink_above: 0,
             trapped_below: None,
             x0,
             system,
@@ -441,6 +459,11 @@ impl<'a> Flight<'a> {
             // start until the bookkeeping's instructions had issued: a Mars
             // 2007 flight took 5–6 % longer.
             kink_ahead = self.next_kink();
+            if let Some(t_kink) = kink_ahead {
+                if self.extend_to_kink(t_kink)? {
+                    kink_ahead = self.next_kink();
+                }
+            }
             self.after_step()?;
             let t = self.integ.t();
             if self.termination.is_none() {
@@ -451,7 +474,8 @@ impl<'a> Flight<'a> {
                     if self.periodic.is_some() {
                         let x = *self.integ.x();
                         let held = self.system.held.unwrap_or_default();
-                        self.system.held = Some(periodic_command(&mut self.system, t, &x, &held));
+                        let next = periodic_command(&mut self.system, t, &x, &held);
+                        self.system.hold(Some(next));
                         let dynamics = self.system.dynamics;
                         self.integ
                             .restart(&mut self.system, t, x)
@@ -481,7 +505,7 @@ impl<'a> Flight<'a> {
     /// reached after the turn at the minimum altitude. A mispredicted
     /// crossing is harmless: the step then straddles the kink as it would
     /// have anyway.
-    fn next_kink(&self) -> Option<f64> {
+    fn next_kink(&mut self) -> Option<f64> {
         if self.kinks.is_empty() {
             return None;
         }
@@ -492,16 +516,55 @@ impl<'a> Flight<'a> {
         let rddot = dx[V] * rdot / v + (v * v - rdot * rdot).max(0.0).sqrt() * dx[GAMMA];
         let h = self.integ.step_size().abs();
         // The boundaries strictly below and above (a step that starts on a
-        // boundary looks for the neighbouring ones).
-        let above = self.kinks.partition_point(|&k| k <= r);
-        let below = self.kinks.partition_point(|&k| k < r).checked_sub(1);
+        // boundary looks for the neighbouring ones). A step crosses at most
+        // a shell or two, so the search walks from the last position.
+        let kinks = &self.kinks;
+        let mut above = self.kink_above.min(kinks.len());
+        while above < kinks.len() && kinks[above] <= r {
+            above += 1;
+        }
+        while above > 0 && kinks[above - 1] > r {
+            above -= 1;
+        }
+        self.kink_above = above;
+        let on_boundary = above > 0 && kinks[above - 1] == r;
+        let below = above.checked_sub(if on_boundary { 2 } else { 1 });
         let first = |boundary: f64| first_positive_root(0.5 * rddot, rdot, r - boundary);
-        let dt = [below.map(|i| self.kinks[i]), self.kinks.get(above).copied()]
-            .into_iter()
-            .flatten()
-            .filter_map(first)
-            .fold(f64::INFINITY, f64::min);
+        let mut dt = f64::INFINITY;
+        if let Some(i) = below {
+            dt = first(kinks[i]);
+        }
+        if let Some(&k) = kinks.get(above) {
+            dt = dt.min(first(k));
+        }
         (dt < h).then_some(t + dt * (1.0 + self.kink_overshoot))
+    }
+
+    /// Extends the step just taken to the shell crossing at `t_kink` when
+    /// that lies a sliver past its end (within [`MAX_EXTENSION`] of the
+    /// step, and before the next stop): a landing that fell a hair short
+    /// of its boundary, or a step that ended just before one. The
+    /// continuous extension reaches it for one evaluation
+    /// ([`Dopri5::extend`]) where a sliver step costs six, and the step
+    /// after it keeps the proposal of the step before (a sliver's own
+    /// proposal would be no guide; on Mars 2007 at rtol 1e-8 the step after
+    /// the 70 km sliver was rejected). Returns whether it extended.
+    fn extend_to_kink(&mut self, t_kink: f64) -> Result<bool, SimulationError> {
+        let (t, t_prev) = (self.integ.t(), self.integ.t_prev());
+        let next_stop = self.stops.get(self.next_stop).copied().unwrap_or(self.t_end).min(self.t_end);
+        // A little inside the integrator's bound, against rounding.
+        if t_kink > next_stop || t_kink - t > 0.99 * MAX_EXTENSION * (t - t_prev) {
+            return Ok(false);
+        }
+        let x_before = *self.integ.x();
+        match self.integ.extend(&mut self.system, t_kink) {
+            Ok(()) => Ok(true),
+            Err(IntegratorError::InvalidOption { .. }) => Ok(false),
+            Err(source) => {
+                check_singular(self.system.dynamics, t, &x_before)?;
+                Err(integrator_error(self.system.dynamics, t, &x_before, source))
+            }
+        }
     }
 
     /// Events, outputs and extremes of the step just accepted.
@@ -585,7 +648,8 @@ impl<'a> Flight<'a> {
         let previous = self.previous_segment.as_ref();
         self.heat.push(previous, seg, t_cut, f_end, self.peak_t_tol, heat);
         let system = &mut self.system;
-        let g_end = system.load(t_cut, &x_cut);
+        // Likewise the FSAL evaluation's forces give the g-load there.
+        let g_end = if cut.is_none() { system.last_load() } else { system.load(t_cut, &x_cut) };
         self.g_load.push(previous, seg, t_cut, g_end, self.peak_t_tol, |t, x| system.load(t, x));
         self.previous_segment = Some(*seg);
 
@@ -715,20 +779,21 @@ fn rotating_frame_energy(dynamics: &Dynamics, x: &[f64; N]) -> f64 {
     0.5 * v * v - dynamics.gravity().potential(r, lat) - 0.5 * omega * omega * r * r * cos_lat * cos_lat
 }
 
-/// The smallest positive root of a s² + b s + c (None if there is none),
-/// by the cancellation-free form of the quadratic formula.
-fn first_positive_root(a: f64, b: f64, c: f64) -> Option<f64> {
-    let positive = |s: f64| (s > 0.0 && s.is_finite()).then_some(s);
+/// The smallest positive root of a s² + b s + c (∞ if there is none), by
+/// the cancellation-free form of the quadratic formula.
+#[inline]
+fn first_positive_root(a: f64, b: f64, c: f64) -> f64 {
+    // A root that is not positive (or not finite, as 0/0 or x/0) is none.
+    let positive = |s: f64| if s > 0.0 && s < f64::INFINITY { s } else { f64::INFINITY };
     if a == 0.0 {
         return positive(-c / b);
     }
     let disc = b * b - 4.0 * a * c;
     if disc < 0.0 {
-        return None;
+        return f64::INFINITY;
     }
     let q = -0.5 * (b + disc.sqrt().copysign(b));
-    let roots = [positive(q / a), positive(c / q)];
-    roots.into_iter().flatten().reduce(f64::min)
+    positive(q / a).min(positive(c / q))
 }
 
 /// The `what` of [`SimulationError::Singular`] at a pole.

@@ -278,3 +278,75 @@ fn non_finite_rhs_is_reported_with_its_component() {
     }
     assert!(s.x().iter().all(|v| v.is_finite()));
 }
+
+/// x'' = −x as a first-order system: the flow rotates (x, x') by −t.
+struct Oscillator;
+impl OdeSystem<2> for Oscillator {
+    fn rhs(&mut self, _t: f64, x: &[f64; 2], dx: &mut [f64; 2]) {
+        *dx = [x[1], -x[0]];
+    }
+}
+
+/// `extend` against the exact flow from the step's end (the oscillator's
+/// rotation, a closed form): extrapolating the Hermite interpolant by εh
+/// departs from it by O(ε²) of the interpolant's own error, which is of
+/// the order of the tolerance (see `MAX_EXTENSION`). Measured over 20
+/// steps at rtol 1e-8: at ε = 5 % the largest departure is 3.8e-11,
+/// 4e-3 of rtol; the bound is 1e-2·rtol. The order: from ε = 1 % to 5 %
+/// the departure grows 22–33-fold, asserted in [15, 40] (ε² gives 25;
+/// order 1 would give 5, order 3 125).
+#[test]
+fn extension_departs_from_the_flow_at_order_eps_squared() {
+    let rtol = 1e-8;
+    let mut ode = Oscillator;
+    let mut s = Dopri5::new(&mut ode, 0.0, [1.0, 0.0], 100.0, Options::uniform(rtol, rtol)).unwrap();
+    let departure = |s: &Dopri5<2>, eps: f64| {
+        let mut e = s.clone();
+        let (t, h, x) = (s.t(), s.t() - s.t_prev(), *s.x());
+        let evals = e.stats().rhs_evaluations;
+        e.extend(&mut Oscillator, t + eps * h).unwrap();
+        assert_eq!(e.stats().rhs_evaluations, evals + 1);
+        assert_eq!((e.t(), e.segment().t_end(), e.dense(e.t())), (t + eps * h, t + eps * h, *e.x()));
+        let (sd, cd) = (eps * h).sin_cos();
+        let exact = [x[0] * cd + x[1] * sd, -x[0] * sd + x[1] * cd];
+        (e.x()[0] - exact[0]).abs().max((e.x()[1] - exact[1]).abs())
+    };
+    let (mut worst, mut ratios) = (0.0f64, Vec::new());
+    // The first steps, from the initial step selection, are too short for
+    // the departures to rise above rounding.
+    for _ in 0..3 {
+        s.step(&mut ode, 100.0).unwrap();
+    }
+    for _ in 0..20 {
+        s.step(&mut ode, 100.0).unwrap();
+        let (d1, d5) = (departure(&s, 0.01), departure(&s, 0.05));
+        worst = worst.max(d5);
+        ratios.push(d5 / d1);
+    }
+    println!("largest departure at 5 %: {worst:.2e}; ratios 5 %/1 %: {ratios:.1?}");
+    assert!(worst <= 1e-2 * rtol, "{worst:e}");
+    assert!(ratios.iter().all(|r| (15.0..=40.0).contains(r)), "{ratios:?}");
+}
+
+/// `extend` refuses what it cannot do, leaving the solver as it was.
+#[test]
+fn extension_limits() {
+    let mut ode = Decay;
+    let mut s = Dopri5::new(&mut ode, 0.0, [1.0], 10.0, Options::uniform(1e-8, 1e-8)).unwrap();
+    // Before any step there is nothing to extend.
+    assert!(matches!(s.extend(&mut ode, 1e-9), Err(IntegratorError::InvalidOption { field: "t_new", .. })));
+    s.step(&mut ode, 10.0).unwrap();
+    let (t, h) = (s.t(), s.t() - s.t_prev());
+    let before = s.clone();
+    for t_new in [t - 0.01 * h, t + 0.051 * h, f64::NAN] {
+        assert!(matches!(s.extend(&mut ode, t_new), Err(IntegratorError::InvalidOption { field: "t_new", .. })));
+        assert_eq!(s.t(), before.t());
+        assert_eq!(s.x(), before.x());
+    }
+    s.extend(&mut ode, t).unwrap(); // a no-op
+    assert_eq!(s.stats(), before.stats());
+    // Two extensions together stay within MAX_EXTENSION of the step.
+    s.extend(&mut ode, t + 0.03 * h).unwrap();
+    assert!(s.extend(&mut ode, t + 0.06 * h).is_err());
+    s.extend(&mut ode, t + 0.049 * h).unwrap();
+}
