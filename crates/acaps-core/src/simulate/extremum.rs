@@ -107,7 +107,8 @@ fn brent(
 /// a discrete local maximum at the previous step end (rising then falling),
 /// the continuous maximum lies in one of the two steps around it and is
 /// located by [`maximise`] on their dense output. The caller keeps the
-/// previous step's dense output (one copy for all the trackers).
+/// previous step's dense output (one copy for all the trackers) when a
+/// tracker [needs it](PeakTracker::needs_last_segment).
 #[derive(Debug, Clone)]
 pub(crate) struct PeakTracker {
     /// Values at the ends of the step before the previous one and of the previous one.
@@ -168,6 +169,13 @@ impl PeakTracker {
         }
         self.f_before = self.f_last;
         self.f_last = f_end;
+    }
+
+    /// Whether the next `push` may find a peak at the end of the step just
+    /// pushed, and so needs that step's dense output as its `previous`
+    /// (only if the output did not fall over that step).
+    pub fn needs_last_segment(&self) -> bool {
+        self.f_last >= self.f_before
     }
 }
 

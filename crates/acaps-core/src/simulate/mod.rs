@@ -220,7 +220,7 @@ impl OdeSystem<N> for System<'_> {
 impl System<'_> {
     /// The controls in force at (t, x), their trigonometry cached (a held
     /// command's are already in place).
-    #[inline]
+    #[inline(always)]
     fn controls_at(&mut self, t: f64, x: &[f64; N]) -> &Controls {
         if self.held.is_none() {
             let c = self.command(t, x);
@@ -292,7 +292,8 @@ struct Flight<'a> {
     min_altitude: (f64, f64),
     heat: PeakTracker,
     g_load: PeakTracker,
-    /// The dense output of the step before the last (for the peak trackers).
+    /// The dense output of the step before the last, for the peak trackers
+    /// (kept only while one of them may need it: an older step's otherwise).
     previous_segment: Option<DenseSegment<N>>,
     termination: Option<Termination>,
     final_tx: Option<(f64, [f64; N])>,
@@ -651,7 +652,10 @@ impl<'a> Flight<'a> {
         // Likewise the FSAL evaluation's forces give the g-load there.
         let g_end = if cut.is_none() { system.last_load() } else { system.load(t_cut, &x_cut) };
         self.g_load.push(previous, seg, t_cut, g_end, self.peak_t_tol, |t, x| system.load(t, x));
-        self.previous_segment = Some(*seg);
+        // A copy of 344 bytes, only when the next step may need it.
+        if self.heat.needs_last_segment() || self.g_load.needs_last_segment() {
+            self.previous_segment = Some(*seg);
+        }
 
         if let Some((t, reason)) = cut {
             self.termination = Some(reason);
