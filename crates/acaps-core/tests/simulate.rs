@@ -254,16 +254,17 @@ fn reaching_zero_speed_is_a_clear_error() {
 /// Steps end just past the shell crossings of the atmosphere table, so the
 /// kinks of the log-linear density (MODEL.md §4) sit at step ends: at
 /// rtol 1e-8 on Mars 2007 (fidelity 5) fewer than 5 % of the steps are
-/// rejected (2 of 43 measured; a third were when steps straddled the
+/// rejected (1 of 41 measured; a third were when steps straddled the
 /// kinks), and the apoapsis after exit is within 5 m of an rtol 1e-12
-/// reference (1.2 m measured;
+/// reference (1.1 m measured;
 /// 6.9 m with a linear prediction of the crossing, 210 m with steps
 /// straddling the kinks). The apoapsis is the most error-sensitive output:
 /// a 3.6 Mm apoapsis from a 4.2 km/s exit.
 ///
 /// Tolerance proportionality: every 100× tighter rtol cuts the apoapsis
-/// error by at least 10× (measured 87× and 155×; a 5th-order method with
-/// tolerance-driven steps gives ~100×). An overshoot past the kinks that did
+/// error by at least 10× (measured 570× and 13×: the error at 1e-9,
+/// 0.025 m, is low by chance, 44× below that at 1e-8; a 5th-order method
+/// with tolerance-driven steps gives ~100× on average). An overshoot past the kinks that did
 /// not shrink with the tolerance would break this: at a fixed 0.1 % the
 /// error at 1e-10 was 0.35 m, only 3.4× below that at 1e-8.
 #[test]

@@ -88,9 +88,9 @@ pub struct Dopri5<const N: usize> {
     /// +1 or −1: the integration direction (sign of t_end − t0; +1 if equal).
     dir: f64,
     options: Options<N>,
-    /// ln of the previous accepted error norm (≥ ln ERR_OLD_MIN), for the PI
-    /// controller (kept as a logarithm: one ln and one exp per step instead
-    /// of two `powf`).
+    /// ln of the previous accepted error norm (≥ ln ERR_OLD_MIN) of a step
+    /// that was not clipped to `t_stop`, for the PI controller (kept as a
+    /// logarithm: one ln and one exp per step instead of two `powf`).
     ln_err_old: f64,
     /// The last attempt was rejected: the next accepted step may not grow.
     rejected_last: bool,
@@ -193,7 +193,8 @@ impl<const N: usize> Dopri5<N> {
     /// than 1 % of its size before `t_stop` is stretched to land on it (as
     /// DOPRI5 does; this landing step may exceed `max_step` by < 1 %). When
     /// the step lands on `t_stop`, `t()` is `t_stop` exactly, and the next
-    /// proposal is not reduced because of the shortening (see `attempt`).
+    /// proposal is not reduced because of the shortening, nor is the step's
+    /// error remembered by the PI controller (see `attempt`).
     /// The last call of `system.rhs` in a step that returns `Ok` is at the
     /// new `(t(), x())`: the FSAL stage, whose derivative is `dx()`.
     ///
@@ -375,7 +376,17 @@ impl<const N: usize> Dopri5<N> {
             if self.rejected_last {
                 h_new = h_new.min(h.abs());
             }
-            self.ln_err_old = ln_err.max(ERR_OLD_MIN.ln());
+            // The PI memory is the error of the last step the controller
+            // sized itself. A clipped step (shortened to land on t_stop,
+            // e.g. a driver's shell crossing) has a small error because it
+            // is short, not because the flow got easier: remembered, it
+            // reads as an error growing fast and cuts the next step's
+            // growth by up to ERR_OLD_MIN^β ≈ 0.69. Skipping it took Mars
+            // 2007 at rtol 1e-8 from 264 to 251 evaluations (its table
+            // crossings are clipped steps; docs/performance.md).
+            if !clipped {
+                self.ln_err_old = ln_err.max(ERR_OLD_MIN.ln());
+            }
             self.rejected_last = false;
             self.segment =
                 DenseSegment::from_step(t, t_new, h, &x, &x_new, &k1, &k3, &k4, &k5, &k6, &k7);

@@ -350,3 +350,24 @@ fn extension_limits() {
     assert!(s.extend(&mut ode, t + 0.06 * h).is_err());
     s.extend(&mut ode, t + 0.049 * h).unwrap();
 }
+
+/// The PI controller remembers the error of the steps it sized, not of a
+/// step clipped to land on `t_stop`: a short landing has a tiny error, which
+/// would read as a fast-growing error and cut the next step's growth.
+#[test]
+fn clipped_steps_do_not_enter_the_pi_memory() {
+    let mut ode = Decay;
+    let mut s = Dopri5::new(&mut ode, 0.0, [1.0], 10.0, Options::uniform(1e-8, 1e-8)).unwrap();
+    for _ in 0..5 {
+        s.step(&mut ode, 10.0).unwrap();
+    }
+    let memory = s.ln_err_old;
+    let proposal = s.step_size();
+    // A landing a tenth of the proposed step ahead: clipped.
+    s.step(&mut ode, s.t() + 0.1 * proposal).unwrap();
+    assert_eq!(s.ln_err_old, memory);
+    // The next, unclipped step is remembered.
+    s.step(&mut ode, 10.0).unwrap();
+    assert_ne!(s.ln_err_old, memory);
+    assert!(s.ln_err_old > ERR_OLD_MIN.ln(), "{}", s.ln_err_old);
+}
