@@ -20,11 +20,12 @@
 //! cargo bench -p acaps-benches --bench ode_solvers              # criterion
 //! cargo bench -p acaps-benches --bench ode_solvers -- --report  # the table
 //! cargo bench -p acaps-benches --bench ode_solvers -- --json    # for benches/peers.py
-//! cargo bench -p acaps-benches --bench ode_solvers -- --ensemble
+//! cargo bench -p acaps-benches --bench ode_solvers -- --ensemble      # 121 angles
+//! cargo bench -p acaps-benches --bench ode_solvers -- --ensemble 481  # every 0.0025°
 //! ```
 //!
-//! `--ensemble`: the same comparison over 121 entry angles (−10.8° … −9.6°
-//! every 0.01°; every one exits), because one trajectory is a poor sample
+//! `--ensemble [N]`: the same comparison over N entry angles (default 121:
+//! −10.8° … −9.6° every 0.01°; every one exits), because one trajectory is a poor sample
 //! at tight tolerances: two implementations of the same method take the same steps
 //! until the last bits of a stage differ, and from then on their step
 //! sequences part at random, so which one is "more accurate" at one
@@ -338,9 +339,10 @@ fn json() {
     );
 }
 
-/// Entry angles of the ensemble, deg.
-fn ensemble_angles() -> Vec<f64> {
-    (0..=120).map(|k| -10.8 + 0.01 * k as f64).collect()
+/// `n` entry angles from −10.8° to −9.6°, deg (121: every 0.01°).
+fn ensemble_angles(n: usize) -> Vec<f64> {
+    let step = 0.01 * (120.0 / (n.max(2) - 1) as f64);
+    (0..n).map(|k| -10.8 + step * k as f64).collect()
 }
 
 /// ln of the geometric mean of `errors` (zeros count as 1e-300).
@@ -361,13 +363,20 @@ fn time_at_error(points: &[(f64, f64)], error: f64) -> Option<f64> {
     })
 }
 
-fn ensemble() {
-    let problems: Vec<Problem> = ensemble_angles().into_iter().map(|g| Problem::at(Some(g))).collect();
+fn ensemble(n: usize) {
+    let angles = ensemble_angles(n);
+    let problems: Vec<Problem> = angles.iter().map(|&g| Problem::at(Some(g))).collect();
     let references: Vec<f64> = problems.iter().map(|p| p.altitude_apoapsis_m(&p.acaps(RTOL_REF).x).1).collect();
     let apoapsis_errors = |runs: &[Run]| -> Vec<f64> {
         runs.iter().zip(&problems).zip(&references).map(|((r, p), apo)| (p.altitude_apoapsis_m(&r.x).1 - apo).abs()).collect()
     };
-    println!("Mars 2007, fidelity 5, lift up, {} entry angles {:?} deg; fixed intervals to each angle's exit time at rtol 1e-12", problems.len(), ensemble_angles());
+    println!(
+        "Mars 2007, fidelity 5, lift up, {} entry angles {} … {} deg every {:.4} deg; fixed intervals to each angle's exit time at rtol 1e-12",
+        problems.len(),
+        angles[0],
+        angles[angles.len() - 1],
+        angles[1] - angles[0]
+    );
     println!("time: median wall time of the whole ensemble; error: geometric mean over the cases of |apoapsis at t_end − its rtol-1e-12 value|");
     println!();
     println!("| rtol | acaps RHS evals | ode_solvers RHS evals | acaps time (µs) | ode_solvers time (µs) | acaps apoapsis err (m, geo. mean) | ode_solvers apoapsis err (m, geo. mean) | error ratio acaps/ode_solvers, paired (geo. mean × / ÷ its standard error) |");
@@ -435,8 +444,10 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     if args.iter().any(|a| a == "--report") {
         report();
-    } else if args.iter().any(|a| a == "--ensemble") {
-        ensemble();
+    } else if let Some(i) = args.iter().position(|a| a == "--ensemble") {
+        // `--ensemble [N]`: N entry angles (default 121).
+        let n = args.get(i + 1).and_then(|a| a.parse().ok()).unwrap_or(121);
+        ensemble(n);
     } else if args.iter().any(|a| a == "--json") {
         json();
     } else {
