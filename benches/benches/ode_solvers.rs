@@ -339,9 +339,9 @@ fn json() {
     );
 }
 
-/// `n` entry angles from −10.8° to −9.6°, deg (121: every 0.01°).
+/// `n` ≥ 2 entry angles from −10.8° to −9.6°, deg (121: every 0.01°).
 fn ensemble_angles(n: usize) -> Vec<f64> {
-    let step = 0.01 * (120.0 / (n.max(2) - 1) as f64);
+    let step = 0.01 * (120.0 / (n - 1) as f64);
     (0..n).map(|k| -10.8 + step * k as f64).collect()
 }
 
@@ -447,6 +447,10 @@ fn main() {
     } else if let Some(i) = args.iter().position(|a| a == "--ensemble") {
         // `--ensemble [N]`: N entry angles (default 121).
         let n = args.get(i + 1).and_then(|a| a.parse().ok()).unwrap_or(121);
+        if n < 2 {
+            eprintln!("--ensemble N: N is the number of entry angles, at least 2 (got {n})");
+            std::process::exit(2);
+        }
         ensemble(n);
     } else if args.iter().any(|a| a == "--json") {
         json();

@@ -370,7 +370,7 @@ impl Dynamics {
     pub fn forces_controls(&self, x: &[f64; N], controls: &Controls) -> Forces {
         let (sin_phi, cos_phi) = sin_cos(x[LAT]);
         let mut f = self.forces_without_heat(x, controls, sin_phi, cos_phi);
-        f.heat_rate = self.heat_integrand(f.density_kg_m3 * self.inv_reference_density, x[V]);
+        f.heat_rate = self.heat_integrand(f.density_kg_m3, x[V]);
         f
     }
 
@@ -437,17 +437,18 @@ impl Dynamics {
     }
 
     /// The heat-rate integrand ρ̄^N v̄^M (MODEL.md §6; × `Scales::heat_rate_w_m2`
-    /// gives W/m²).
+    /// gives W/m²) at density `density_kg_m3` (ρ̄ = ρ/ρ_ref) and speed `v`
+    /// (canonical).
     #[inline]
-    fn heat_integrand(&self, rho: f64, v: f64) -> f64 {
+    fn heat_integrand(&self, density_kg_m3: f64, v: f64) -> f64 {
+        let rho = density_kg_m3 * self.inv_reference_density;
         pow(rho, self.heating.density_exponent) * pow(v, self.heating.velocity_exponent)
     }
 
     /// The heat-rate integrand at `x` alone (canonical), for peak searches.
     #[inline]
     pub fn heat_rate(&self, x: &[f64; N]) -> f64 {
-        let rho = self.atmosphere.density_hinted(self.altitude_m(x), &self.shell_hint) * self.inv_reference_density;
-        self.heat_integrand(rho, x[V])
+        self.heat_integrand(self.atmosphere.density_hinted(self.altitude_m(x), &self.shell_hint), x[V])
     }
 
     /// Magnitude of the non-gravitational acceleration at `x` (canonical,
@@ -508,7 +509,7 @@ impl Dynamics {
         dx[MASS] = f.mass_rate;
         // Last: nothing else waits for it, so its exp and log overlap with
         // the next stage.
-        f.heat_rate = self.heat_integrand(f.density_kg_m3 * self.inv_reference_density, v);
+        f.heat_rate = self.heat_integrand(f.density_kg_m3, v);
         dx[HEAT] = f.heat_rate;
         f
     }

@@ -456,7 +456,9 @@ impl<const N: usize> Dopri5<N> {
     /// (field `t_new`) for a `t_new` behind `t()`, beyond the allowed
     /// extension (always, after a restart: there is no step to extend) or
     /// non-finite; [`IntegratorError::NonFiniteState`] if the new state or
-    /// its derivative is not finite. The solver is unchanged on error.
+    /// its derivative is not finite. On error the solver stays at the step's
+    /// end (its counters include an evaluation made, as every call is
+    /// counted).
     ///
     /// ```
     /// use acaps_core::integrator::{Dopri5, OdeSystem, Options};

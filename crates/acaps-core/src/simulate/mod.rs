@@ -431,7 +431,7 @@ impl<'a> Flight<'a> {
     fn run(&mut self) -> Result<(), SimulationError> {
         let mut kink_ahead = self.next_kink();
         while self.termination.is_none() {
-            let mut t_stop = self.stops.get(self.next_stop).copied().unwrap_or(self.t_end).min(self.t_end);
+            let mut t_stop = self.next_stop_time();
             let kink = kink_ahead.filter(|&t_kink| t_kink < t_stop);
             if let Some(t_kink) = kink {
                 t_stop = t_kink;
@@ -552,20 +552,26 @@ impl<'a> Flight<'a> {
     /// the 70 km sliver was rejected). Returns whether it extended.
     fn extend_to_kink(&mut self, t_kink: f64) -> Result<bool, SimulationError> {
         let (t, t_prev) = (self.integ.t(), self.integ.t_prev());
-        let next_stop = self.stops.get(self.next_stop).copied().unwrap_or(self.t_end).min(self.t_end);
         // A little inside the integrator's bound, against rounding.
-        if t_kink > next_stop || t_kink - t > 0.99 * MAX_EXTENSION * (t - t_prev) {
+        if t_kink > self.next_stop_time() || t_kink - t > 0.99 * MAX_EXTENSION * (t - t_prev) {
             return Ok(false);
         }
-        let x_before = *self.integ.x();
         match self.integ.extend(&mut self.system, t_kink) {
             Ok(()) => Ok(true),
             Err(IntegratorError::InvalidOption { .. }) => Ok(false),
             Err(source) => {
-                check_singular(self.system.dynamics, t, &x_before)?;
-                Err(integrator_error(self.system.dynamics, t, &x_before, source))
+                // The solver is left at the step's end on error.
+                let x = *self.integ.x();
+                check_singular(self.system.dynamics, t, &x)?;
+                Err(integrator_error(self.system.dynamics, t, &x, source))
             }
         }
+    }
+
+    /// The next time a step must end at: the next guidance stop, or the
+    /// time limit.
+    fn next_stop_time(&self) -> f64 {
+        self.stops.get(self.next_stop).copied().unwrap_or(self.t_end).min(self.t_end)
     }
 
     /// Events, outputs and extremes of the step just accepted.
