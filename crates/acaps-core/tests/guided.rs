@@ -102,7 +102,14 @@ fn mars2007_nominal_npc_and_fnpag_miss_by_less_than_1_km() {
         assert!(!g.saturated);
         let di = g.inclination_error_deg.unwrap_or(f64::INFINITY);
         assert!(di.abs() <= g.final_deadband_deg, "{name}: inclination error {di} deg, deadband {}", g.final_deadband_deg);
-        assert!(g.predictor_calls >= g.cycles && g.cycles > 100);
+        // Every NPC cycle predicts; FNPAG's phase 1 searches its switch
+        // every 20 s until it nears (docs/model.md §13.2), and every
+        // cycle after the switch predicts.
+        let predicting = match name {
+            "npc" => g.cycles,
+            _ => g.cycles - g.switch_time_s.map_or(0, |ts| ts.floor() as usize),
+        };
+        assert!(g.predictor_calls >= predicting && g.cycles > 100, "{name}: {} predictions, {} cycles", g.predictor_calls, g.cycles);
     }
 }
 

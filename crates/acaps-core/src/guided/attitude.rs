@@ -71,18 +71,26 @@ impl Attitude {
     /// within a·dt of the rate and of zero) lands, so the next one stops.
     pub fn step(&mut self, command: f64, dt: f64) -> f64 {
         let e = self.error(command);
-        let (w_max, a, w) = (self.rate_limit, self.acceleration_limit, self.rate_rad_s);
-        let land = e / dt;
-        let new = if (land - w).abs() <= a * dt && land.abs() <= a * dt {
-            land
-        } else {
-            let brake = a * (-0.5 * dt + (0.25 * dt * dt + 2.0 * e.abs() / a).sqrt());
-            let desired = e.signum() * w_max.min(brake);
-            desired.clamp(w - a * dt, w + a * dt).clamp(-w_max, w_max)
-        };
+        let new = step_rate(e, self.rate_rad_s, self.rate_limit, self.acceleration_limit, dt);
         self.rate_rad_s = new;
         self.bank_rad = wrap_pi(self.bank_rad + new * dt);
         self.bank_rad
+    }
+}
+
+/// The rate of the next attitude step of `dt` (rad/s) from rate `w`, an
+/// error `e` (rad) left to close, rate limit `w_max` and acceleration
+/// limit `a` ([`Attitude::step`]: the discrete braking curve, or the
+/// landing step). The predictor flies the same steps
+/// (`predictor::Moves`), so that a move predicted is the move flown.
+pub(super) fn step_rate(e: f64, w: f64, w_max: f64, a: f64, dt: f64) -> f64 {
+    let land = e / dt;
+    if (land - w).abs() <= a * dt && land.abs() <= a * dt {
+        land
+    } else {
+        let brake = a * (-0.5 * dt + (0.25 * dt * dt + 2.0 * e.abs() / a).sqrt());
+        let desired = e.signum() * w_max.min(brake);
+        desired.clamp(w - a * dt, w + a * dt).clamp(-w_max, w_max)
     }
 }
 

@@ -40,7 +40,7 @@ const ESCAPE_ERROR_M: f64 = 1e9;
 const APOAPSIS_TOL_M: f64 = 50.0;
 /// Bank tolerance of the NPC corrector, rad (0.01°: far below what the
 /// attitude can follow).
-const BANK_TOL_RAD: f64 = 1.745_329_251_994_33e-4;
+const BANK_TOL_RAD: f64 = 1e-6;
 /// Most predictions per NPC cycle (bracketing and Brent).
 const MAX_NPC_PREDICTIONS: usize = 16;
 /// NPC: a secant step of at most this |σ| change (rad, 0.2°) for an error
@@ -273,6 +273,16 @@ impl GuidedLaw {
         }
     }
 
+    /// The attitude step (its index from the clock's 0) FNPAG's switch at
+    /// `ts` (s) is flown at: the nearest one. The phase-1 predictions
+    /// switch at `ts` itself (the search's variable); the flight switches
+    /// within half an attitude step of it, not at the next guidance cycle
+    /// (up to a whole period late: on Mars 2007 with σ_d = 165°, 0.49 s
+    /// late put the apoapsis 740 km high, beyond what σ_max could take back).
+    fn switch_tick(&self, ts: f64) -> u64 {
+        (ts / self.step_s).round().max(0.0) as u64
+    }
+
     /// The per-attitude-step log.
     pub fn log(&self) -> &[GuidanceSample] {
         &self.log
@@ -428,10 +438,10 @@ impl GuidedLaw {
     /// [`delta_v_cost`](Self::delta_v_cost) by Brent's minimiser (the
     /// implementation read uses SciPy's Brent minimiser too): over the
     /// whole remaining pass on the first cycle, then in a window about the
-    /// last t_s, warm-started. Phase 2 starts at the first guidance cycle
-    /// at or after t_s (this cycle when t_s is within half a period of it:
-    /// the switch is rounded to a cycle; the implementation read stops its
-    /// flight at t_s exactly).
+    /// last t_s, warm-started. The flight switches to σ_d at the attitude
+    /// step nearest t_s (`switch_tick`; between two guidance cycles when
+    /// it falls there) and phase 2 corrects from the next cycle (the
+    /// implementation read stops its flight at t_s exactly).
     ///
     /// The search is not repeated every cycle while the switch is far off
     /// (a choice made here, for speed): until the clock reaches t_s the
@@ -487,7 +497,7 @@ impl GuidedLaw {
         self.switch_searched_at_s = t;
         // On the window's edge (not the clock's: that is a switch now).
         self.switch_search_on_edge = last.is_some() && ((ts - lo < 2.0 * tol && lo > t) || hi - ts < 2.0 * tol);
-        if ts <= t + self.step_s * self.ticks_per_cycle as f64 * 0.5 {
+        if self.switch_tick(ts) <= self.tick {
             // The switch is now: phase 2 from σ_d.
             self.phase = Phase::Two;
             self.magnitude = b1;
@@ -653,7 +663,7 @@ impl GuidedLaw {
             match self.phase {
                 Phase::Two => self.npc(input.time_s, &x)?,
                 Phase::One(last) => match last {
-                    Some(ts) if input.time_s >= ts => {
+                    Some(ts) if self.tick >= self.switch_tick(ts) => {
                         self.phase = Phase::Two;
                         self.magnitude = self.bank_exit;
                         self.npc(input.time_s, &x)?;
@@ -679,6 +689,14 @@ impl Guidance for GuidedLaw {
         if self.error.is_none() && self.tick % self.ticks_per_cycle == 0 {
             if let Err(e) = self.cycle(input) {
                 self.error = Some(e);
+            }
+        } else if let Phase::One(Some(ts)) = self.phase {
+            if self.error.is_none() && self.tick >= self.switch_tick(ts) {
+                // FNPAG's switch between two cycles, at its attitude step:
+                // phase 2 from σ_d, corrected from the next cycle.
+                self.phase = Phase::Two;
+                self.magnitude = self.bank_exit;
+                self.commanded = self.lateral.sign * self.magnitude;
             }
         }
         let flown = if self.log.is_empty() {
@@ -710,7 +728,15 @@ impl Guidance for GuidedLaw {
         let settled = a.rate_rad_s.abs() <= SETTLED_RAD && a.error(self.commanded).abs() <= SETTLED_RAD;
         settled.then(|| {
             let k = (time_s / self.step_s).round() as u64;
-            ((k / self.ticks_per_cycle + 1) * self.ticks_per_cycle) as f64 * self.step_s
+            let mut next = (k / self.ticks_per_cycle + 1) * self.ticks_per_cycle;
+            // FNPAG's switch, if it falls before the next cycle.
+            if let Phase::One(Some(ts)) = self.phase {
+                let ks = self.switch_tick(ts);
+                if ks > k {
+                    next = next.min(ks);
+                }
+            }
+            next as f64 * self.step_s
         })
     }
 }

@@ -124,13 +124,15 @@ struct LeanSystem<'a> {
     tau: f64,
     varying: bool,
     controls: Controls,
+    /// The held step of the predicted move being flown (`Moves::bank_in`).
+    step: usize,
 }
 
 impl OdeSystem<N> for LeanSystem<'_> {
     #[inline]
     fn rhs(&mut self, t: f64, x: &[f64; N], dx: &mut [f64; N]) {
         if self.varying {
-            let bank = wrap_pi(self.moves.sign * self.moves.bank(t * self.tau));
+            let bank = wrap_pi(self.moves.sign * self.moves.bank_in(t * self.tau, self.step));
             if bank != self.controls.command.bank_rad {
                 self.controls = Controls::new(Command { bank_rad: bank, ..self.controls.command });
             }
@@ -175,10 +177,13 @@ fn fly(d: &Dynamics, setup: &LeanSetup, options: &Options<N>, x0: &[f64; N], mov
     let t_end = duration_s / tau;
     let varying = !moves.kinks.is_empty();
     let first = Command { bank_rad: wrap_pi(moves.sign * moves.bank(if varying { 0.0 } else { f64::INFINITY })), alpha_rad: moves.alpha_rad, thrust_n: moves.thrust_n };
-    let mut system = LeanSystem { d, moves, tau, varying, controls: Controls::new(first) };
+    let mut system = LeanSystem { d, moves, tau, varying, controls: Controls::new(first), step: 0 };
     *evaluations += 2;
     let mut integ = Dopri5::new(&mut system, 0.0, *x0, t_end, options.clone()).ok()?;
     let mut kinks = moves.kinks.iter().map(|k| k / tau).filter(|&k| k > 0.0 && k < t_end).peekable();
+    // The held bank's jumps (also in `kinks`, the same values): the
+    // integrator restarts on each with the next step's bank.
+    let mut jumps = moves.jumps.iter().map(|k| k / tau).filter(|&k| k > 0.0 && k < t_end).peekable();
     let mut turn = history.as_deref_mut().map(|h| h.start(d, x0));
     let done = |termination: Termination, t: f64| Some(Prediction { termination, apoapsis_altitude_m: None, periapsis_altitude_m: None, inclination_deg: None, exit_speed_m_s: None, end_time_s: t * tau });
     loop {
@@ -237,6 +242,12 @@ fn fly(d: &Dynamics, setup: &LeanSetup, options: &Options<N>, x0: &[f64; N], mov
         }
         if t >= t_end {
             return done(Termination::TimeLimit, t);
+        }
+        if jumps.peek() == Some(&t) {
+            jumps.next();
+            system.step += 1;
+            let x = *integ.x();
+            integ.restart(&mut system, t, x).ok()?;
         }
     }
 }

@@ -189,35 +189,98 @@ impl Move {
     }
 }
 
-/// A [`Profile`] as a continuous law whose kinks the integrator lands on.
+/// A [`Profile`] as the law the predictor flies, with the times the
+/// integrator must land on.
+///
+/// With the attitude's step (`Predictor::set_attitude_limits`), the move
+/// from the flown attitude is the flown one, step for step: the discrete
+/// rule of [`Attitude::step`] (`attitude::step_rate`), the bank of each
+/// step held over it, until it lands on the command. A continuous
+/// time-optimal move is not what the attitude flies: it lags the held bank
+/// by about one step (on the 135° FNPAG switch, 27°·s of bank), and on
+/// Mars 2007 each cycle during the switch's slew then predicted 30–60 km
+/// off the last cycle's solution (the flight's own move was not the one
+/// predicted), where with the flown move it is the prediction's scatter.
+/// The switch of FNPAG phase 1 (`switch_s`, the variable of the switching
+/// search, so continuous) keeps the continuous move, advanced by one step
+/// so that its bank integral is the discrete one's.
 pub(super) struct Moves {
+    /// x held over each attitude step of the first move (from the
+    /// prediction's start; empty when the bank is at rest on `before` or
+    /// without an attitude step), and the times (s) its steps end.
+    held: Vec<f64>,
+    pub(super) jumps: Vec<f64>,
     first: Option<Move>,
     second: Option<(f64, Move)>,
+    /// The lead of the continuous second move, s (one attitude step).
+    lead_s: f64,
     before: f64,
     after: f64,
     switch_s: f64,
     pub(super) sign: f64,
     pub(super) alpha_rad: f64,
     pub(super) thrust_n: f64,
-    /// Times (s, predictor clock) where the bank's derivatives jump.
+    /// Times (s, predictor clock) where the bank's derivatives jump (the
+    /// continuous moves' phases, the switch) or the held bank does
+    /// (`jumps`).
     pub(super) kinks: Vec<f64>,
 }
 
+/// Most attitude steps of a predicted move (a move of 2π at the slowest
+/// rate this bounds is far longer than any pass; the attitude lands well
+/// within it for any limits the mission file accepts).
+const MAX_HELD_STEPS: usize = 100_000;
+
 impl Moves {
-    fn new(p: Profile, limits: Option<(f64, f64)>, sign: f64, alpha_rad: f64, thrust_n: f64) -> Self {
+    fn new(p: Profile, limits: Option<AttitudeLimits>, sign: f64, alpha_rad: f64, thrust_n: f64) -> Self {
         let mut kinks = Vec::new();
+        let (mut held, mut jumps) = (Vec::new(), Vec::new());
         let switching = p.switch_s > 0.0 && p.after_rad != p.before_rad;
+        let mut lead_s = 0.0;
         let (first, second) = match limits {
-            Some((rate, acc)) => {
+            Some(l) => {
+                let (rate, acc) = (l.rate_rad_s, l.acceleration_rad_s2);
+                lead_s = l.step_s.unwrap_or(0.0);
                 let moving = p.start_rad != p.before_rad || p.start_rate_rad_s != 0.0;
-                let first = moving.then(|| Move::new(p.start_rad, p.start_rate_rad_s, p.before_rad, rate, acc));
-                if let Some(m) = &first {
-                    kinks.extend(m.kinks());
+                let mut first = None;
+                // The state at the switch (x, rate), from the move before it.
+                let mut at_switch = (p.before_rad, 0.0);
+                if moving {
+                    match l.step_s {
+                        Some(dt) => {
+                            let (mut x, mut w) = (p.start_rad, p.start_rate_rad_s);
+                            let mut rates = Vec::new();
+                            while held.len() < MAX_HELD_STEPS && ((p.before_rad - x).abs() > LANDED_RAD || w.abs() > LANDED_RAD) {
+                                w = super::attitude::step_rate(p.before_rad - x, w, rate, acc, dt);
+                                x += w * dt;
+                                let landed = (p.before_rad - x).abs() <= LANDED_RAD;
+                                held.push(if landed { p.before_rad } else { x });
+                                rates.push(w);
+                                jumps.push(held.len() as f64 * dt);
+                                if landed {
+                                    // The next step's rate is 0 to rounding.
+                                    break;
+                                }
+                            }
+                            if switching {
+                                // The held step the switch falls in.
+                                let j = jumps.partition_point(|&t| t <= p.switch_s);
+                                if j < held.len() {
+                                    at_switch = (held[j], rates[j]);
+                                }
+                            }
+                        }
+                        None => {
+                            let m = Move::new(p.start_rad, p.start_rate_rad_s, p.before_rad, rate, acc);
+                            kinks.extend(m.kinks());
+                            at_switch = (m.at(p.switch_s), m.rate(p.switch_s));
+                            first = Some(m);
+                        }
+                    }
                 }
                 let second = switching.then(|| {
-                    let (at_switch, rate_switch) = first.as_ref().map_or((p.before_rad, 0.0), |m| (m.at(p.switch_s), m.rate(p.switch_s)));
-                    let m = Move::new(at_switch, rate_switch, p.after_rad, rate, acc);
-                    kinks.extend(m.kinks().iter().map(|k| k + p.switch_s));
+                    let m = Move::new(at_switch.0, at_switch.1, p.after_rad, rate, acc);
+                    kinks.extend(m.kinks().iter().map(|k| k + p.switch_s - lead_s));
                     (p.switch_s, m)
                 });
                 (first, second)
@@ -226,26 +289,60 @@ impl Moves {
         };
         if switching {
             kinks.push(p.switch_s);
+            // The held steps past the switch are not flown.
+            let n = jumps.partition_point(|&t| t <= p.switch_s);
+            jumps.truncate(n);
+            held.truncate(n + 1);
         }
+        kinks.extend_from_slice(&jumps);
         kinks.retain(|&k| k > 0.0);
         kinks.sort_by(f64::total_cmp);
         kinks.dedup();
-        Self { first, second, before: p.before_rad, after: p.after_rad, switch_s: if switching { p.switch_s } else { f64::INFINITY }, sign, alpha_rad, thrust_n, kinks }
+        Self { held, jumps, first, second, lead_s, before: p.before_rad, after: p.after_rad, switch_s: if switching { p.switch_s } else { f64::INFINITY }, sign, alpha_rad, thrust_n, kinks }
     }
 
     /// x at predictor time `t` (σ = sign·x).
     pub(super) fn bank(&self, t: f64) -> f64 {
+        self.bank_in(t, self.jumps.partition_point(|&b| b <= t))
+    }
+
+    /// x at predictor time `t` in held step `step` (the number of `jumps`
+    /// passed: the lean flight counts them as it lands on each, so that a
+    /// time rounded onto either side of a jump reads the step it flies).
+    pub(super) fn bank_in(&self, t: f64, step: usize) -> f64 {
         if t >= self.switch_s {
             return match &self.second {
-                Some((t0, m)) => m.at(t - t0),
+                Some((t0, m)) => m.at(t - t0 + self.lead_s),
                 None => self.after,
             };
+        }
+        if let Some(&x) = self.held.get(step) {
+            return x;
         }
         match &self.first {
             Some(m) => m.at(t),
             None => self.before,
         }
     }
+
+    /// Whether `t` lies in a held step of the first move.
+    fn holds_at(&self, t: f64) -> bool {
+        t < self.switch_s && self.jumps.partition_point(|&b| b <= t) < self.held.len()
+    }
+}
+
+/// |x − command| and |rate| (rad, rad/s) within which a predicted move has
+/// landed (the discrete attitude lands exactly, to rounding).
+const LANDED_RAD: f64 = 1e-12;
+
+/// The attitude limits the predicted moves follow: rate (rad/s),
+/// acceleration (rad/s²), and the attitude step (s) when the moves are
+/// flown as the discrete attitude flies them.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct AttitudeLimits {
+    rate_rad_s: f64,
+    acceleration_rad_s2: f64,
+    step_s: Option<f64>,
 }
 
 impl Guidance for Moves {
@@ -255,6 +352,9 @@ impl Guidance for Moves {
     }
     fn breakpoints_s(&self) -> &[f64] {
         &self.kinks
+    }
+    fn held_at(&self, time_s: f64) -> Option<Command> {
+        self.holds_at(time_s).then(|| Command { bank_rad: wrap_pi(self.sign * self.bank(time_s)), alpha_rad: self.alpha_rad, thrust_n: self.thrust_n })
     }
 }
 
@@ -268,8 +368,8 @@ pub struct Predictor {
     base_scale: f64,
     alpha_rad: f64,
     thrust_n: f64,
-    /// Bank rate and acceleration limits the predicted moves follow (rad/s, rad/s²).
-    limits: Option<(f64, f64)>,
+    /// Attitude limits the predicted moves follow.
+    limits: Option<AttitudeLimits>,
     /// Sign of the predicted bank (+1 or −1): the one flown now (the
     /// planet's rotation makes a left and a right bank differ slightly).
     sign: f64,
@@ -305,9 +405,11 @@ impl Predictor {
     }
 
     /// Makes the predicted bank moves follow a rate limit (rad/s) and an
-    /// acceleration limit (rad/s²), as the flown bank does.
-    pub fn set_attitude_limits(&mut self, rate_rad_s: f64, acceleration_rad_s2: f64) {
-        self.limits = Some((rate_rad_s, acceleration_rad_s2));
+    /// acceleration limit (rad/s²), as the flown bank does; with the
+    /// attitude's step (s), step by step as [`Attitude::step`] flies them
+    /// (see `Moves`), else as the continuous time-optimal move.
+    pub fn set_attitude_limits(&mut self, rate_rad_s: f64, acceleration_rad_s2: f64, step_s: Option<f64>) {
+        self.limits = Some(AttitudeLimits { rate_rad_s, acceleration_rad_s2, step_s: step_s.filter(|&dt| dt > 0.0 && dt.is_finite()) });
     }
 
     /// Makes the predictions fly at the exit leg's tolerances (the state's
@@ -432,17 +534,21 @@ impl Predictor {
 mod tests {
     use super::*;
 
-    /// The predicted bank of `profile` at `t` (what [`Moves`] commands).
-    fn predicted(profile: Profile, sign: f64, limits: (f64, f64), t: f64) -> f64 {
-        let m = Moves::new(profile, Some(limits), sign, 0.0, 0.0);
+    /// The predicted bank of `profile` at `t` (what [`Moves`] commands),
+    /// the moves flown at attitude steps of `step_s` or continuous.
+    fn predicted(profile: Profile, sign: f64, limits: (f64, f64), step_s: Option<f64>, t: f64) -> f64 {
+        let l = AttitudeLimits { rate_rad_s: limits.0, acceleration_rad_s2: limits.1, step_s };
+        let m = Moves::new(profile, Some(l), sign, 0.0, 0.0);
         wrap_pi(sign * m.bank(t))
     }
 
     /// The predicted move is the flown one: a reversal from +15° at rest to
     /// −150° (through lift up, |σ| first falls to 0), and the same reversal
     /// re-planned 1 s later with the bank under way (−5°/s) to −170°,
-    /// against the attitude flown at 0.2 s steps. The continuous
-    /// time-optimal move and the discrete one differ by at most a step of
+    /// against the attitude flown at 0.2 s steps. With the attitude step,
+    /// the bank predicted over each step is the one flown, to rounding
+    /// (the same rule, `attitude::step_rate`, in the unwrapped frame). The
+    /// continuous time-optimal move differs from it by at most a step of
     /// motion (ω·dt = 4°: the held bank is the end of its step). The old
     /// |σ|-from-rest profile (|σ| 15° → 150° on the new side) started 30°
     /// away, on the wrong side of lift up.
@@ -462,8 +568,10 @@ mod tests {
             let mut flown = att;
             for k in 1..=100 {
                 let b = flown.step(-target, dt);
-                let p = predicted(profile, -1.0, (rate, acc), k as f64 * dt);
-                assert!(wrap_pi(b - p).abs() <= rate * dt + 1e-9, "target {} deg, step {k}: flown {} deg, predicted {} deg", target.to_degrees(), b.to_degrees(), p.to_degrees());
+                let held = predicted(profile, -1.0, (rate, acc), Some(dt), (k as f64 - 0.5) * dt);
+                assert!(wrap_pi(b - held).abs() <= 1e-12, "target {} deg, step {k}: flown {} deg, predicted {} deg", target.to_degrees(), b.to_degrees(), held.to_degrees());
+                let p = predicted(profile, -1.0, (rate, acc), None, k as f64 * dt);
+                assert!(wrap_pi(b - p).abs() <= rate * dt + 1e-9, "target {} deg, step {k}: flown {} deg, continuous {} deg", target.to_degrees(), b.to_degrees(), p.to_degrees());
             }
         }
         // The second case starts under way through lift up.
