@@ -141,10 +141,11 @@ impl DragModulationLaw {
         let command = held_command(mission);
         let onboard1 = simulate::dynamics(&onboard_mission(mission, spec))?;
         let onboard2 = simulate::dynamics(&onboard_mission(&m2, spec))?;
-        let before = Predictor::new(onboard1, &mission.simulation, spec.rtol, command.alpha_rad, command.thrust_n);
-        let after = Predictor::new(onboard2, &mission.simulation, spec.rtol, command.alpha_rad, command.thrust_n);
+        let rtol = spec.predictor_rtol(mission.planet.radius_m, mission.simulation.interface_altitude_m);
+        let before = Predictor::new(onboard1, &mission.simulation, rtol, command.alpha_rad, command.thrust_n);
+        let after = Predictor::new(onboard2, &mission.simulation, rtol, command.alpha_rad, command.thrust_n);
         let mut settings = mission.simulation.clone();
-        settings.rtol = spec.rtol;
+        settings.rtol = rtol;
         let mut law = Self {
             before,
             after,

@@ -70,10 +70,15 @@ const SWITCH_TOL_S: f64 = 0.25;
 const SWITCH_NEAR_S: f64 = 5.0;
 const SWITCH_NEAR_WINDOW_S: f64 = 3.0;
 const SWITCH_SEARCH_INTERVAL_S: f64 = 20.0;
+/// FNPAG phase 1: within this time of the switch (s), the search runs
+/// every cycle; between it and `SWITCH_NEAR_S`, once (the switching time
+/// drifts by ≤ 0.05 s a cycle there on Mars 2007 at × 0.8, 1 and 1.2:
+/// the cycles in between searched again for the same t_s).
+const SWITCH_IMMINENT_S: f64 = 1.5;
 /// FNPAG phase 1: the tolerance of a search further than `SWITCH_NEAR_S`
 /// from the switch, s: it only keeps the window centred (that t_s is not
 /// flown before it is searched again at `SWITCH_TOL_S`).
-const SWITCH_FAR_TOL_S: f64 = 1.0;
+const SWITCH_FAR_TOL_S: f64 = 2.0;
 /// Most predictions of one warm-started switching-time search.
 const MAX_SWITCH_PREDICTIONS: usize = 16;
 /// Bank rate (rad/s) and bank error (rad) within which the attitude has
@@ -178,6 +183,8 @@ pub struct GuidedLaw {
     /// edge of its window.
     switch_searched_at_s: f64,
     switch_search_on_edge: bool,
+    /// Whether the last search was one at `SWITCH_TOL_S` (near the switch).
+    switch_search_near: bool,
     tick: u64,
     alpha_rad: f64,
     thrust_n: f64,
@@ -256,6 +263,7 @@ impl GuidedLaw {
             switch_time_s: None,
             switch_searched_at_s: f64::NEG_INFINITY,
             switch_search_on_edge: false,
+            switch_search_near: false,
             tick: 0,
             alpha_rad,
             thrust_n,
@@ -451,10 +459,11 @@ impl GuidedLaw {
     /// `SWITCH_FAR_TOL_S` to follow the drift (the density estimate, the
     /// dispersed state), and at the next cycle again when it ended on the
     /// edge of its window (the minimum may lie beyond it); within
-    /// `SWITCH_NEAR_S` of the switch, every cycle, in a narrower window, to
-    /// `SWITCH_TOL_S`. On Mars 2007 this is ~5× fewer phase-1 predictions
-    /// with the switching time unchanged to 0.001 s (docs/performance.md,
-    /// "Guided").
+    /// `SWITCH_NEAR_S` of the switch, in a narrower window, to
+    /// `SWITCH_TOL_S`: once, then every cycle within `SWITCH_IMMINENT_S`.
+    /// On Mars 2007 this is ~5× fewer phase-1 predictions with the
+    /// switching time unchanged to 0.001 s (docs/performance.md, "Guided"),
+    /// and the once-then-imminent rule 2 searches fewer again.
     fn fnpag_phase1(&mut self, t: f64, x: &[f64; N], last: Option<f64>) -> Result<(), SimulationError> {
         let (b0, b1) = (self.bank_initial, self.bank_exit);
         // No reversal is planned in phase 1 (see `GuidedLaw::lateral_sign`).
@@ -463,7 +472,13 @@ impl GuidedLaw {
         let (lo, hi) = match last {
             Some(ts) => {
                 let near = ts - t <= SWITCH_NEAR_S;
-                let due = near || self.switch_search_on_edge || t - self.switch_searched_at_s >= SWITCH_SEARCH_INTERVAL_S - 1e-9 * t.abs();
+                // Near, every cycle once within `SWITCH_IMMINENT_S` (the
+                // switch may be flown before the next cycle), and before
+                // that once at the near tolerance.
+                let imminent = ts - t <= SWITCH_IMMINENT_S;
+                let due = (near && (imminent || !self.switch_search_near))
+                    || self.switch_search_on_edge
+                    || t - self.switch_searched_at_s >= SWITCH_SEARCH_INTERVAL_S - 1e-9 * t.abs();
                 if !due {
                     self.magnitude = b0;
                     return Ok(());
@@ -473,7 +488,10 @@ impl GuidedLaw {
                 ((ts - w).max(t), (ts + w).max(t + SWITCH_TOL_S))
             }
             None => {
-                // The whole pass: up to the exit of a pass flown at σ₀.
+                // The whole pass: up to the exit of a pass flown at σ₀, at
+                // the far tolerance (a switch found near is searched again
+                // at the next cycle, at the near one).
+                tol = SWITCH_FAR_TOL_S;
                 let p = self.predictor.predict(t, x, self.profile(b0, b0, 0.0))?;
                 (t, t + p.end_time_s.max(SWITCH_TOL_S))
             }
@@ -495,6 +513,7 @@ impl GuidedLaw {
         self.predicted_exit = best.2;
         self.switch_time_s = Some(ts);
         self.switch_searched_at_s = t;
+        self.switch_search_near = tol == SWITCH_TOL_S;
         // On the window's edge (not the clock's: that is a switch now).
         self.switch_search_on_edge = last.is_some() && ((ts - lo < 2.0 * tol && lo > t) || hi - ts < 2.0 * tol);
         if self.switch_tick(ts) <= self.tick {

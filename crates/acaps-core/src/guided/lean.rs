@@ -160,26 +160,33 @@ fn rotating_frame_energy(d: &Dynamics, x: &[f64; N]) -> f64 {
 /// the way (`lateral_plan::History`; `x0`'s heat component must be 0).
 /// `exit_leg`: with the tighter tolerances of the exit leg.
 #[allow(clippy::too_many_arguments)]
-pub(super) fn predict(d: &Dynamics, setup: &LeanSetup, x0: &[f64; N], moves: &Moves, duration_s: f64, history: Option<&mut History>, exit_leg: bool) -> (Option<Prediction>, usize) {
+/// `first_step`: the first step to try (canonical; None: Hairer's
+/// selection), updated to the step the integrator proposed after its
+/// first accepted one (the warm start of the next prediction).
+#[allow(clippy::too_many_arguments)]
+pub(super) fn predict(d: &Dynamics, setup: &LeanSetup, x0: &[f64; N], moves: &Moves, duration_s: f64, history: Option<&mut History>, exit_leg: bool, first_step: &mut Option<f64>) -> (Option<Prediction>, usize) {
     if !setup.usable {
         return (None, 0);
     }
     let mut evaluations = 0;
     let options = if exit_leg { &setup.exit_leg_options } else { &setup.options };
-    let p = fly(d, setup, options, x0, moves, duration_s, &mut evaluations, history);
+    let p = fly(d, setup, options, x0, moves, duration_s, &mut evaluations, history, first_step);
     (p, evaluations)
 }
 
 #[allow(clippy::too_many_arguments)]
-fn fly(d: &Dynamics, setup: &LeanSetup, options: &Options<N>, x0: &[f64; N], moves: &Moves, duration_s: f64, evaluations: &mut usize, mut history: Option<&mut History>) -> Option<Prediction> {
+fn fly(d: &Dynamics, setup: &LeanSetup, options: &Options<N>, x0: &[f64; N], moves: &Moves, duration_s: f64, evaluations: &mut usize, mut history: Option<&mut History>, first_step: &mut Option<f64>) -> Option<Prediction> {
     let s = d.scales();
     let tau = s.time_s;
     let t_end = duration_s / tau;
+    let mut options = options.clone();
+    options.initial_step = first_step.filter(|h| *h > 0.0 && *h < t_end);
+    let mut warm = true;
     let varying = !moves.kinks.is_empty();
     let first = Command { bank_rad: wrap_pi(moves.sign * moves.bank(if varying { 0.0 } else { f64::INFINITY })), alpha_rad: moves.alpha_rad, thrust_n: moves.thrust_n };
     let mut system = LeanSystem { d, moves, tau, varying, controls: Controls::new(first), step: 0 };
-    *evaluations += 2;
-    let mut integ = Dopri5::new(&mut system, 0.0, *x0, t_end, options.clone()).ok()?;
+    *evaluations += if options.initial_step.is_some() { 1 } else { 2 };
+    let mut integ = Dopri5::new(&mut system, 0.0, *x0, t_end, options).ok()?;
     let mut kinks = moves.kinks.iter().map(|k| k / tau).filter(|&k| k > 0.0 && k < t_end).peekable();
     // The held bank's jumps (also in `kinks`, the same values): the
     // integrator restarts on each with the next step's bank.
@@ -192,6 +199,12 @@ fn fly(d: &Dynamics, setup: &LeanSetup, options: &Options<N>, x0: &[f64; N], mov
         *evaluations = integ.stats().rhs_evaluations;
         stepped.ok()?;
         let t = integ.t();
+        if warm {
+            // The proposal after the first step (not one clipped to a
+            // kink: its proposal is the pre-clip one, `Dopri5::step`).
+            *first_step = Some(integ.step_size());
+            warm = false;
+        }
         if t >= t_stop && kinks.peek().is_some() {
             kinks.next();
         }

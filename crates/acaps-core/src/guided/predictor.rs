@@ -384,6 +384,12 @@ pub struct Predictor {
     pub(super) history: super::lateral_plan::History,
     /// Whether the predictions fly the exit leg's tighter tolerances.
     exit_leg: bool,
+    /// The first step of the next lean prediction (canonical): the step
+    /// the last one proposed after its first (see `lean::predict`). A
+    /// prediction starts where the last one did or a cycle later, and
+    /// Hairer's selection (one evaluation) starts below the step the error
+    /// allows there (Mars 2007: 9 s, then 13.5 s).
+    first_step: Option<f64>,
     pub calls: usize,
     pub evaluations: usize,
 }
@@ -401,7 +407,7 @@ impl Predictor {
         // at least an hour.
         let duration_s = settings.duration_s.max(PREDICTION_HORIZON_S);
         let lean = LeanSetup::new(&dynamics, settings.interface_altitude_m, rtol, thrust_n);
-        Self { dynamics, settings, base_scale, alpha_rad, thrust_n, limits: None, sign: 1.0, duration_s, lean, record: false, history: Default::default(), exit_leg: false, calls: 0, evaluations: 0 }
+        Self { dynamics, settings, base_scale, alpha_rad, thrust_n, limits: None, sign: 1.0, duration_s, lean, record: false, history: Default::default(), exit_leg: false, first_step: None, calls: 0, evaluations: 0 }
     }
 
     /// Makes the predicted bank moves follow a rate limit (rad/s) and an
@@ -482,7 +488,7 @@ impl Predictor {
         } else {
             None
         };
-        let (lean, evaluations) = super::lean::predict(&self.dynamics, &self.lean, x, &moves, self.settings.duration_s, history, self.exit_leg);
+        let (lean, evaluations) = super::lean::predict(&self.dynamics, &self.lean, x, &moves, self.settings.duration_s, history, self.exit_leg, &mut self.first_step);
         self.evaluations += evaluations;
 
         match lean {
@@ -586,11 +592,14 @@ mod tests {
     /// orbit to 0.5 m in apoapsis (of 0.4–3500 km; the two step sequences
     /// differ, through the heat load's error control) and 1e-7° in
     /// inclination: this checks the events, the orbit and the bank law of
-    /// the lean path. At the predictor's default rtol (1e-7) the lean
-    /// apoapsis is within 3e-5 of the apoapsis radius of that reference
-    /// (measured: up to 1.7e-5, 36 m on the 1774 km apoapsis: a whole pass
-    /// predicted from entry; the closed loop's later, shorter predictions
-    /// correct it, and the final misses are the guided tests').
+    /// the lean path. At the predictor's default rtol for this
+    /// mission's 400 km target (1e-6, `GuidedSpec::predictor_rtol`) the
+    /// lean apoapsis is within 1.5e-4 of the apoapsis radius of that
+    /// reference (measured: up to 7.3e-5, 508 m on the lift-up pass's
+    /// 3549 km apoapsis, 2.6× as sensitive to the speed as the target's; at
+    /// 1e-7, 1.7e-5: a whole pass predicted from entry; the closed loop's
+    /// later, shorter predictions correct it, and the final misses are the
+    /// guided tests').
     #[test]
     fn the_lean_prediction_is_the_full_flights() {
         let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../missions");
@@ -621,19 +630,20 @@ mod tests {
                 let x0 = p.dynamics.entry_state(&m.entry);
                 let moves = Moves::new(profile, p.limits, 1.0, 0.0, 0.0);
                 if lean_path {
-                    super::super::lean::predict(&p.dynamics, &p.lean, &x0, &moves, 3600.0, None, false).0.unwrap()
+                    super::super::lean::predict(&p.dynamics, &p.lean, &x0, &moves, 3600.0, None, false, &mut None).0.unwrap()
                 } else {
                     p.predict_full(&x0, moves).unwrap()
                 }
             };
-            let (lean, full, loose) = (fly(1e-11, true), fly(1e-11, false), fly(spec.rtol, true));
-            eprintln!("{profile:?}:\n lean {lean:?}\n full {full:?}\n lean at {:e} {loose:?}", spec.rtol);
+            let rtol = spec.predictor_rtol(m.planet.radius_m, m.simulation.interface_altitude_m);
+            let (lean, full, loose) = (fly(1e-11, true), fly(1e-11, false), fly(rtol, true));
+            eprintln!("{profile:?}:\n lean {lean:?}\n full {full:?}\n lean at {rtol:e} {loose:?}");
             assert!(lean.termination == full.termination || (!lean.captured() && !full.captured()), "{lean:?} {full:?}");
             match (lean.apoapsis_altitude_m, full.apoapsis_altitude_m, loose.apoapsis_altitude_m) {
                 (Some(l), Some(f), Some(x)) => {
                     assert!((l - f).abs() <= 0.5, "lean {l} full {f}");
                     let radius = m.planet.radius_m + f;
-                    assert!((x - f).abs() <= 3e-5 * radius, "lean at the default rtol {x}, reference {f}: {:e} of the radius", (x - f).abs() / radius);
+                    assert!((x - f).abs() <= 1.5e-4 * radius, "lean at the default rtol {x}, reference {f}: {:e} of the radius", (x - f).abs() / radius);
                     let (il, ir) = (lean.inclination_deg.unwrap_or(f64::NAN), full.inclination_deg.unwrap_or(f64::NAN));
                     assert!((il - ir).abs() < 1e-7, "inclination {il} against {ir}");
                     let (vl, vr) = (lean.exit_speed_m_s.unwrap_or(f64::NAN), full.exit_speed_m_s.unwrap_or(f64::NAN));

@@ -119,8 +119,9 @@ pub struct GuidedSpec {
     /// Bounds of the bank magnitude |σ| the corrector may command, deg.
     pub bank_min_deg: f64,
     pub bank_max_deg: f64,
-    /// Relative tolerance of the predictor's integrations.
-    pub rtol: f64,
+    /// Relative tolerance of the predictor's integrations (None: from the
+    /// target's apoapsis sensitivity, [`GuidedSpec::predictor_rtol`]).
+    pub rtol: Option<f64>,
     /// Bank rate and acceleration limits, deg/s and deg/s².
     pub bank_rate_limit_deg_s: f64,
     pub bank_acceleration_limit_deg_s2: f64,
@@ -153,10 +154,43 @@ pub struct GuidedSpec {
     pub onboard: Option<OnboardAtmosphere>,
 }
 
+impl GuidedSpec {
+    /// The predictor's relative tolerance: `rtol` as written, else
+    /// min(`MAX_AUTO_PREDICTOR_RTOL`, `AUTO_PREDICTOR_APOAPSIS_M` / S), S
+    /// the target orbit's apoapsis sensitivity to the exit speed,
+    /// ∂r_a/∂ln v = 4·a·r_a/r at the interface radius r (vis-viva with
+    /// r_a = 2a − r for an exit near periapsis; docs/model.md §13): a
+    /// relative speed error of rtol moves the apoapsis by at most 1 km, the
+    /// accuracy asked of a nominal pass. S is 1.6e7 m for Mars 2007's
+    /// 400 km target (1e-6, the cap: its misses at 1e-6 and at 1e-7 differ
+    /// by less than 20 m over 1000 dispersed passes) and 1.05e10 m for
+    /// Neptune's 330 000 km one (9.5e-8, where 1e-6 missed by 70 800 km).
+    /// `radius_m`: the planet's; `interface_altitude_m`: the mission's.
+    pub fn predictor_rtol(&self, radius_m: f64, interface_altitude_m: f64) -> f64 {
+        if let Some(rtol) = self.rtol {
+            return rtol;
+        }
+        let r = radius_m + interface_altitude_m;
+        let ra = radius_m + self.target_apoapsis_altitude_m;
+        let a = 0.5 * (ra + r);
+        let sensitivity_m = 4.0 * a * ra / r;
+        if sensitivity_m.is_finite() && sensitivity_m > 0.0 {
+            MAX_AUTO_PREDICTOR_RTOL.min(AUTO_PREDICTOR_APOAPSIS_M / sensitivity_m)
+        } else {
+            MAX_AUTO_PREDICTOR_RTOL
+        }
+    }
+}
+
 /// Defaults of the closed-loop keys (docs/mission-format.md).
 pub const DEFAULT_GUIDANCE_PERIOD_S: f64 = 1.0;
 pub const DEFAULT_ATTITUDE_STEP_S: f64 = 0.2;
-pub const DEFAULT_PREDICTOR_RTOL: f64 = 1e-7;
+/// The loosest predictor tolerance the default takes
+/// ([`GuidedSpec::predictor_rtol`]).
+pub const MAX_AUTO_PREDICTOR_RTOL: f64 = 1e-6;
+/// The apoapsis change (m) a relative error of the default predictor
+/// tolerance in the exit speed may make ([`GuidedSpec::predictor_rtol`]).
+pub const AUTO_PREDICTOR_APOAPSIS_M: f64 = 1e3;
 pub const DEFAULT_BANK_MIN_DEG: f64 = 10.0;
 pub const DEFAULT_BANK_MAX_DEG: f64 = 170.0;
 pub const DEFAULT_BANK_RATE_LIMIT_DEG_S: f64 = 20.0;
@@ -397,7 +431,7 @@ pub(crate) fn build_guided(
         attitude_step_s: f.attitude_step_s.unwrap_or(DEFAULT_ATTITUDE_STEP_S),
         bank_min_deg: f.bank_min_deg.unwrap_or(DEFAULT_BANK_MIN_DEG),
         bank_max_deg: f.bank_max_deg.unwrap_or(DEFAULT_BANK_MAX_DEG),
-        rtol: f.rtol.unwrap_or(DEFAULT_PREDICTOR_RTOL),
+        rtol: f.rtol,
         bank_rate_limit_deg_s: f.bank_rate_limit_deg_s.unwrap_or(DEFAULT_BANK_RATE_LIMIT_DEG_S),
         bank_acceleration_limit_deg_s2: f.bank_acceleration_limit_deg_s2.unwrap_or(DEFAULT_BANK_ACCELERATION_LIMIT_DEG_S2),
         reverse_through_lift_down: f.reverse_through_lift_down.unwrap_or(false),
@@ -459,7 +493,9 @@ pub(crate) fn check_guided(p: &mut Problems, g: &GuidedSpec, interface_altitude_
     if g.bank_min_deg.is_finite() && g.bank_max_deg.is_finite() && g.bank_min_deg >= g.bank_max_deg {
         p.push(&f("bank_max_deg"), fmt_num(g.bank_max_deg), format!("must be above bank_min_deg ({} deg)", fmt_num(g.bank_min_deg)));
     }
-    range(p, &f("rtol"), g.rtol, super::RTOL_RANGE.0, super::RTOL_RANGE.1, "a relative tolerance from 1e-14 to 1e-2");
+    if let Some(rtol) = g.rtol {
+        range(p, &f("rtol"), rtol, super::RTOL_RANGE.0, super::RTOL_RANGE.1, "a relative tolerance from 1e-14 to 1e-2");
+    }
     range(p, &f("bank_rate_limit_deg_s"), g.bank_rate_limit_deg_s, 1e-3, 1e4, "a rate from 0.001 to 10000 deg/s");
     range(p, &f("bank_acceleration_limit_deg_s2"), g.bank_acceleration_limit_deg_s2, 1e-3, 1e5, "an acceleration from 0.001 to 100000 deg/s²");
     if let Some(i) = g.target_inclination_deg {
