@@ -465,10 +465,25 @@ impl GuidedLaw {
     /// switching time unchanged to 0.001 s (docs/performance.md, "Guided"),
     /// and the once-then-imminent rule 2 searches fewer again.
     fn fnpag_phase1(&mut self, t: f64, x: &[f64; N], last: Option<f64>) -> Result<(), SimulationError> {
+        self.predictor.set_search(true);
+        let searched = self.fnpag_switch_search(t, x, last);
+        self.predictor.set_search(false);
+        if searched? {
+            // The switch is now: phase 2 from σ_d.
+            self.phase = Phase::Two;
+            self.magnitude = self.bank_exit;
+            self.npc(t, x)?;
+        }
+        Ok(())
+    }
+
+    /// [`GuidedLaw::fnpag_phase1`]'s search (at the search tolerances):
+    /// whether the switch is now.
+    fn fnpag_switch_search(&mut self, t: f64, x: &[f64; N], last: Option<f64>) -> Result<bool, SimulationError> {
         let (b0, b1) = (self.bank_initial, self.bank_exit);
         // No reversal is planned in phase 1 (see `GuidedLaw::lateral_sign`).
         self.predictor.record = false;
-        let mut tol = SWITCH_TOL_S;
+        let tol;
         let (lo, hi) = match last {
             Some(ts) => {
                 let near = ts - t <= SWITCH_NEAR_S;
@@ -481,7 +496,7 @@ impl GuidedLaw {
                     || t - self.switch_searched_at_s >= SWITCH_SEARCH_INTERVAL_S - 1e-9 * t.abs();
                 if !due {
                     self.magnitude = b0;
-                    return Ok(());
+                    return Ok(false);
                 }
                 let w = if near { SWITCH_NEAR_WINDOW_S } else { SWITCH_WINDOW_S };
                 tol = if near { SWITCH_TOL_S } else { SWITCH_FAR_TOL_S };
@@ -516,16 +531,9 @@ impl GuidedLaw {
         self.switch_search_near = tol == SWITCH_TOL_S;
         // On the window's edge (not the clock's: that is a switch now).
         self.switch_search_on_edge = last.is_some() && ((ts - lo < 2.0 * tol && lo > t) || hi - ts < 2.0 * tol);
-        if self.switch_tick(ts) <= self.tick {
-            // The switch is now: phase 2 from σ_d.
-            self.phase = Phase::Two;
-            self.magnitude = b1;
-            self.npc(t, x)?;
-        } else {
-            self.phase = Phase::One(Some(ts));
-            self.magnitude = b0;
-        }
-        Ok(())
+        self.phase = Phase::One(Some(ts));
+        self.magnitude = b0;
+        Ok(self.switch_tick(ts) <= self.tick)
     }
 
     /// The lateral logic's sign ([`Lateral::decide`]: the present-error

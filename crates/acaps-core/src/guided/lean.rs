@@ -52,9 +52,23 @@ const HAND_OVER_COS: f64 = 0.1;
 /// Speed (canonical) below which the lean flight hands over (≈ 1 % of
 /// the circular speed: the vehicle is falling, not skipping out).
 const HAND_OVER_SPEED: f64 = 1e-2;
-/// The predictor's tolerances on the exit leg, as a fraction of `rtol`
-/// (see `Predictor::set_exit_leg`).
+/// The predictor's tolerances on the exit leg, as a fraction of `rtol`,
+/// unless set (`LeanSetup::set_exit_leg_rtol`; see `Predictor::set_exit_leg`).
 pub(super) const EXIT_LEG_TOLERANCE_FACTOR: f64 = 0.1;
+/// The predictor's tolerances in FNPAG phase 1's switching-time searches,
+/// as a multiple of `rtol` (see `Predictor::set_search`).
+pub(super) const SEARCH_TOLERANCE_FACTOR: f64 = 10.0;
+
+/// Which tolerances a prediction flies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Leg {
+    /// The predictor's `rtol`.
+    Normal,
+    /// × `EXIT_LEG_TOLERANCE_FACTOR`.
+    Exit,
+    /// × `SEARCH_TOLERANCE_FACTOR`.
+    Search,
+}
 
 /// The set-up shared by every prediction of one run: levels, energy bound,
 /// integrator options (hoisted out of the guidance cycle).
@@ -70,11 +84,25 @@ pub(super) struct LeanSetup {
     /// The same with the state's tolerances × `EXIT_LEG_TOLERANCE_FACTOR`,
     /// for the predictions of the exit leg (`Predictor::set_exit_leg`).
     exit_leg_options: Options<N>,
+    /// The same × `SEARCH_TOLERANCE_FACTOR` (`Predictor::set_search`).
+    search_options: Options<N>,
     /// Whether the lean flight applies (no kinks in the onboard density).
     usable: bool,
 }
 
 impl LeanSetup {
+    /// The exit leg's relative tolerance (`rtol` its own; the absolute one
+    /// scaled with it).
+    pub(super) fn set_exit_leg_rtol(&mut self, rtol: f64) {
+        let mut o = self.options.clone();
+        for i in (0..N).filter(|&i| i != HEAT) {
+            let f = rtol / o.rtol[i];
+            o.rtol[i] *= f;
+            o.atol[i] *= f;
+        }
+        self.exit_leg_options = o;
+    }
+
     pub(super) fn new(d: &Dynamics, interface_altitude_m: f64, rtol: f64, thrust_n: f64) -> Self {
         let s = d.scales();
         let length = s.length_m;
@@ -98,11 +126,15 @@ impl LeanSetup {
         options.rtol[HEAT] = 1e30;
         options.atol[HEAT] = 1e30;
         options.max_steps = 100_000;
-        let mut exit_leg_options = options.clone();
-        for i in (0..N).filter(|&i| i != HEAT) {
-            exit_leg_options.rtol[i] *= EXIT_LEG_TOLERANCE_FACTOR;
-            exit_leg_options.atol[i] *= EXIT_LEG_TOLERANCE_FACTOR;
-        }
+        let scaled = |factor: f64| {
+            let mut o = options.clone();
+            for i in (0..N).filter(|&i| i != HEAT) {
+                o.rtol[i] *= factor;
+                o.atol[i] *= factor;
+            }
+            o
+        };
+        let (exit_leg_options, search_options) = (scaled(EXIT_LEG_TOLERANCE_FACTOR), scaled(SEARCH_TOLERANCE_FACTOR));
         Self {
             r_interface,
             r_table_bottom: d.atmosphere().lower_limit_m().map(|h| (length + h) / length),
@@ -110,6 +142,7 @@ impl LeanSetup {
             trapped_below,
             options,
             exit_leg_options,
+            search_options,
             usable,
         }
     }
@@ -158,18 +191,21 @@ fn rotating_frame_energy(d: &Dynamics, x: &[f64; N]) -> f64 {
 /// and the evaluations made.
 /// With `history`, the lateral turn of the orbit normal is recorded along
 /// the way (`lateral_plan::History`; `x0`'s heat component must be 0).
-/// `exit_leg`: with the tighter tolerances of the exit leg.
-#[allow(clippy::too_many_arguments)]
+/// `leg`: the tolerances to fly ([`Leg`]).
 /// `first_step`: the first step to try (canonical; None: Hairer's
 /// selection), updated to the step the integrator proposed after its
 /// first accepted one (the warm start of the next prediction).
 #[allow(clippy::too_many_arguments)]
-pub(super) fn predict(d: &Dynamics, setup: &LeanSetup, x0: &[f64; N], moves: &Moves, duration_s: f64, history: Option<&mut History>, exit_leg: bool, first_step: &mut Option<f64>) -> (Option<Prediction>, usize) {
+pub(super) fn predict(d: &Dynamics, setup: &LeanSetup, x0: &[f64; N], moves: &Moves, duration_s: f64, history: Option<&mut History>, leg: Leg, first_step: &mut Option<f64>) -> (Option<Prediction>, usize) {
     if !setup.usable {
         return (None, 0);
     }
     let mut evaluations = 0;
-    let options = if exit_leg { &setup.exit_leg_options } else { &setup.options };
+    let options = match leg {
+        Leg::Normal => &setup.options,
+        Leg::Exit => &setup.exit_leg_options,
+        Leg::Search => &setup.search_options,
+    };
     let p = fly(d, setup, options, x0, moves, duration_s, &mut evaluations, history, first_step);
     (p, evaluations)
 }

@@ -219,6 +219,7 @@ pub fn guided_law(mission: &Mission, spec: &GuidedSpec) -> Result<GuidedLaw, Sim
     };
     let rtol = spec.predictor_rtol(mission.planet.radius_m, mission.simulation.interface_altitude_m);
     let mut predictor = predictor::Predictor::new(onboard, &mission.simulation, rtol, held.alpha_rad, held.thrust_n);
+    predictor.set_exit_leg_rtol(spec.exit_leg_rtol(mission.planet.radius_m, mission.simulation.interface_altitude_m));
     predictor.set_attitude_limits(spec.bank_rate_limit_deg_s.to_radians(), spec.bank_acceleration_limit_deg_s2.to_radians(), Some(spec.attitude_step_s));
     Ok(GuidedLaw::new(spec, predictor, mission.planet.radius_m, mission.planet.mu_m3_s2, mission.entry.speed_m_s, inc0, held.alpha_rad, held.thrust_n))
 }

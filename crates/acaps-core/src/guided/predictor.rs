@@ -384,12 +384,16 @@ pub struct Predictor {
     pub(super) history: super::lateral_plan::History,
     /// Whether the predictions fly the exit leg's tighter tolerances.
     exit_leg: bool,
-    /// The first step of the next lean prediction (canonical): the step
+    /// Whether the predictions fly the switching-time search's looser
+    /// tolerances (`set_search`; the exit leg's win if both are on).
+    search: bool,
+    /// The first step of the next lean prediction (canonical), for the
+    /// usual tolerances and the search's: the step
     /// the last one proposed after its first (see `lean::predict`). A
     /// prediction starts where the last one did or a cycle later, and
     /// Hairer's selection (one evaluation) starts below the step the error
     /// allows there (Mars 2007: 9 s, then 13.5 s).
-    first_step: Option<f64>,
+    first_step: [Option<f64>; 2],
     pub calls: usize,
     pub evaluations: usize,
 }
@@ -407,7 +411,7 @@ impl Predictor {
         // at least an hour.
         let duration_s = settings.duration_s.max(PREDICTION_HORIZON_S);
         let lean = LeanSetup::new(&dynamics, settings.interface_altitude_m, rtol, thrust_n);
-        Self { dynamics, settings, base_scale, alpha_rad, thrust_n, limits: None, sign: 1.0, duration_s, lean, record: false, history: Default::default(), exit_leg: false, first_step: None, calls: 0, evaluations: 0 }
+        Self { dynamics, settings, base_scale, alpha_rad, thrust_n, limits: None, sign: 1.0, duration_s, lean, record: false, history: Default::default(), exit_leg: false, search: false, first_step: [None; 2], calls: 0, evaluations: 0 }
     }
 
     /// Makes the predicted bank moves follow a rate limit (rad/s) and an
@@ -427,6 +431,21 @@ impl Predictor {
     /// 0.13 km (docs/model.md §13). The laws ask for it on the way out.
     pub fn set_exit_leg(&mut self, on: bool) {
         self.exit_leg = on;
+    }
+
+    /// Sets the exit leg's relative tolerance (default: `rtol` × 0.1;
+    /// the laws set [`GuidedSpec::exit_leg_rtol`](crate::mission::GuidedSpec::exit_leg_rtol)).
+    pub fn set_exit_leg_rtol(&mut self, rtol: f64) {
+        self.lean.set_exit_leg_rtol(rtol);
+    }
+
+    /// Makes the predictions fly at the switching-time search's tolerances
+    /// (the state's × `SEARCH_TOLERANCE_FACTOR`, 10) or the usual ones.
+    /// FNPAG phase 1's variable is flown to the nearest attitude step
+    /// (0.2 s), and its cost's scatter at 10× the tolerance moves it by
+    /// milliseconds (docs/model.md §13); the laws ask for it in phase 1.
+    pub fn set_search(&mut self, on: bool) {
+        self.search = on;
     }
 
     /// Sets the sign of the predicted bank (+1: left, −1: right).
@@ -488,7 +507,12 @@ impl Predictor {
         } else {
             None
         };
-        let (lean, evaluations) = super::lean::predict(&self.dynamics, &self.lean, x, &moves, self.settings.duration_s, history, self.exit_leg, &mut self.first_step);
+        let (leg, warm) = match (self.exit_leg, self.search) {
+            (true, _) => (super::lean::Leg::Exit, 0),
+            (false, true) => (super::lean::Leg::Search, 1),
+            (false, false) => (super::lean::Leg::Normal, 0),
+        };
+        let (lean, evaluations) = super::lean::predict(&self.dynamics, &self.lean, x, &moves, self.settings.duration_s, history, leg, &mut self.first_step[warm]);
         self.evaluations += evaluations;
 
         match lean {
@@ -630,7 +654,7 @@ mod tests {
                 let x0 = p.dynamics.entry_state(&m.entry);
                 let moves = Moves::new(profile, p.limits, 1.0, 0.0, 0.0);
                 if lean_path {
-                    super::super::lean::predict(&p.dynamics, &p.lean, &x0, &moves, 3600.0, None, false, &mut None).0.unwrap()
+                    super::super::lean::predict(&p.dynamics, &p.lean, &x0, &moves, 3600.0, None, super::super::lean::Leg::Normal, &mut None).0.unwrap()
                 } else {
                     p.predict_full(&x0, moves).unwrap()
                 }

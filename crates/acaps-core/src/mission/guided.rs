@@ -170,15 +170,39 @@ impl GuidedSpec {
         if let Some(rtol) = self.rtol {
             return rtol;
         }
-        let r = radius_m + interface_altitude_m;
-        let ra = radius_m + self.target_apoapsis_altitude_m;
-        let a = 0.5 * (ra + r);
-        let sensitivity_m = 4.0 * a * ra / r;
-        if sensitivity_m.is_finite() && sensitivity_m > 0.0 {
-            MAX_AUTO_PREDICTOR_RTOL.min(AUTO_PREDICTOR_APOAPSIS_M / sensitivity_m)
+        let s = self.apoapsis_sensitivity_m(radius_m, interface_altitude_m);
+        if s.is_finite() && s > 0.0 {
+            MAX_AUTO_PREDICTOR_RTOL.min(AUTO_PREDICTOR_APOAPSIS_M / s)
         } else {
             MAX_AUTO_PREDICTOR_RTOL
         }
+    }
+
+    /// The predictor's relative tolerance on the exit leg (climbing, the
+    /// load below a quarter of its peak: docs/model.md §13), where an
+    /// integration error is corrected by no later cycle and stays in the
+    /// final miss: [`GuidedSpec::predictor_rtol`], and at most
+    /// `EXIT_LEG_APOAPSIS_M` / S (100 m of apoapsis). Mars 2007's 400 km
+    /// target: 1e-6 (6e-6 from S, above the predictor's); Neptune at
+    /// Triton's distance: 9.5e-9 (its pass missed by 4.3 km with the exit
+    /// leg at 1e-7 and by 0.13 km at 1e-8).
+    pub fn exit_leg_rtol(&self, radius_m: f64, interface_altitude_m: f64) -> f64 {
+        let rtol = self.predictor_rtol(radius_m, interface_altitude_m);
+        let s = self.apoapsis_sensitivity_m(radius_m, interface_altitude_m);
+        if s.is_finite() && s > 0.0 {
+            rtol.min(EXIT_LEG_APOAPSIS_M / s)
+        } else {
+            rtol
+        }
+    }
+
+    /// S = ∂r_a/∂ln v of the target orbit at the interface (m): 4·a·r_a/r
+    /// (see [`GuidedSpec::predictor_rtol`]).
+    fn apoapsis_sensitivity_m(&self, radius_m: f64, interface_altitude_m: f64) -> f64 {
+        let r = radius_m + interface_altitude_m;
+        let ra = radius_m + self.target_apoapsis_altitude_m;
+        let a = 0.5 * (ra + r);
+        4.0 * a * ra / r
     }
 }
 
@@ -191,6 +215,9 @@ pub const MAX_AUTO_PREDICTOR_RTOL: f64 = 1e-6;
 /// The apoapsis change (m) a relative error of the default predictor
 /// tolerance in the exit speed may make ([`GuidedSpec::predictor_rtol`]).
 pub const AUTO_PREDICTOR_APOAPSIS_M: f64 = 1e3;
+/// The apoapsis change (m) a relative error of the exit leg's predictor
+/// tolerance in the exit speed may make ([`GuidedSpec::exit_leg_rtol`]).
+pub const EXIT_LEG_APOAPSIS_M: f64 = 100.0;
 pub const DEFAULT_BANK_MIN_DEG: f64 = 10.0;
 pub const DEFAULT_BANK_MAX_DEG: f64 = 170.0;
 pub const DEFAULT_BANK_RATE_LIMIT_DEG_S: f64 = 20.0;
