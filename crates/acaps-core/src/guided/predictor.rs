@@ -293,6 +293,11 @@ impl Moves {
             let n = jumps.partition_point(|&t| t <= p.switch_s);
             jumps.truncate(n);
             held.truncate(n + 1);
+            if lead_s > 0.0 {
+                // The advanced move starts a step's motion away from the
+                // bank held before it: a jump, where the lean flight restarts.
+                jumps.push(p.switch_s);
+            }
         }
         kinks.extend_from_slice(&jumps);
         kinks.retain(|&k| k > 0.0);
