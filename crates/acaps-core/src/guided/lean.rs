@@ -77,9 +77,10 @@ pub(super) struct LeanSetup {
     r_interface: f64,
     r_table_bottom: Option<f64>,
     at_surface: Termination,
-    /// Least rotating-frame energy at the interface, with its margin; None
-    /// when the vehicle thrusts (thrust does work).
-    trapped_below: Option<f64>,
+    /// Least rotating-frame energy at the interface (without its margin,
+    /// which follows the tolerances flown: `trapped_bound`); None when the
+    /// vehicle thrusts (thrust does work).
+    least_energy: Option<f64>,
     options: Options<N>,
     /// The same with the state's tolerances × `EXIT_LEG_TOLERANCE_FACTOR`,
     /// for the predictions of the exit leg (`Predictor::set_exit_leg`).
@@ -91,6 +92,14 @@ pub(super) struct LeanSetup {
 }
 
 impl LeanSetup {
+    /// The energy below which a prediction flying `options` is trapped: the
+    /// least energy less a margin of max(1e-6, 10·rtol) of it for the
+    /// integration error, rtol the speed's as flown (the search's 10×
+    /// looser one and the exit leg's tighter one).
+    fn trapped_bound(&self, options: &Options<N>) -> Option<f64> {
+        self.least_energy.map(|least| least - (1e-6f64).max(10.0 * options.rtol[V]) * least.abs())
+    }
+
     /// The exit leg's relative tolerance (`rtol` its own; the absolute one
     /// scaled with it).
     pub(super) fn set_exit_leg_rtol(&mut self, rtol: f64) {
@@ -112,15 +121,14 @@ impl LeanSetup {
             _ => true,
         };
         // The bound of `SimulateOptions::stop_when_trapped` (simulate/mod.rs):
-        // −max U − ½Ω²r_I² at the interface, |P₂|, |P₃| ≤ 1, with a margin
-        // of max(1e-6, 10·rtol) of it for the integration error.
-        let trapped_below = (thrust_n == 0.0).then(|| {
+        // −max U − ½Ω²r_I² at the interface, |P₂|, |P₃| ≤ 1 (the margin
+        // for the integration error: `trapped_bound`).
+        let least_energy = (thrust_n == 0.0).then(|| {
             let g = d.gravity();
             let omega = d.omega();
             let q = g.radius / r_interface;
             let max_potential = g.mu / r_interface * (1.0 + g.j2.abs() * q * q + g.j3.abs() * q * q * q);
-            let least = -max_potential - 0.5 * omega * omega * r_interface * r_interface;
-            least - (1e-6f64).max(10.0 * rtol) * least.abs()
+            -max_potential - 0.5 * omega * omega * r_interface * r_interface
         });
         let mut options = Options::uniform(rtol, rtol);
         options.rtol[HEAT] = 1e30;
@@ -139,7 +147,7 @@ impl LeanSetup {
             r_interface,
             r_table_bottom: d.atmosphere().lower_limit_m().map(|h| (length + h) / length),
             at_surface: if d.solid_surface() { Termination::SurfaceImpact } else { Termination::AtmosphereFloor },
-            trapped_below,
+            least_energy,
             options,
             exit_leg_options,
             search_options,
@@ -215,6 +223,7 @@ fn fly(d: &Dynamics, setup: &LeanSetup, options: &Options<N>, x0: &[f64; N], mov
     let s = d.scales();
     let tau = s.time_s;
     let t_end = duration_s / tau;
+    let trapped_below = setup.trapped_bound(options);
     let mut options = options.clone();
     options.initial_step = first_step.filter(|h| *h > 0.0 && *h < t_end);
     let mut warm = true;
@@ -286,7 +295,7 @@ fn fly(d: &Dynamics, setup: &LeanSetup, options: &Options<N>, x0: &[f64; N], mov
         if setup.r_table_bottom.is_some_and(|r| xb[R] < r) {
             return done(Termination::BelowAtmosphereTable, t);
         }
-        if setup.trapped_below.is_some_and(|e| rotating_frame_energy(d, xb) < e) {
+        if trapped_below.is_some_and(|e| rotating_frame_energy(d, xb) < e) {
             return done(Termination::Trapped, t);
         }
         if t >= t_end {
