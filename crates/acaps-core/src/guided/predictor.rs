@@ -211,6 +211,9 @@ pub(super) struct Moves {
     held: Vec<f64>,
     pub(super) jumps: Vec<f64>,
     first: Option<Move>,
+    /// The clock offset of `first` (s): it flies `first.at(t − offset)`
+    /// (the rest of a move longer than `MAX_HELD_STEPS`).
+    first_offset: f64,
     second: Option<(f64, Move)>,
     /// The lead of the continuous second move, s (one attitude step).
     lead_s: f64,
@@ -226,10 +229,15 @@ pub(super) struct Moves {
     pub(super) kinks: Vec<f64>,
 }
 
-/// Most attitude steps of a predicted move (a move of 2π at the slowest
-/// rate this bounds is far longer than any pass; the attitude lands well
-/// within it for any limits the mission file accepts).
-const MAX_HELD_STEPS: usize = 100_000;
+/// Most attitude steps of a predicted move flown step by step (100 s at
+/// the default 0.2 s: a move of 180° at the default limits takes 13 s).
+/// The rest of a longer move (slow limits: 135° at 1°/s takes 135 s) is
+/// the continuous move from the last held state, advanced by one step:
+/// each held step costs the prediction a landing and a restart (at
+/// 0.001°/s a pass would land on ~4000 of them per prediction, 1.34
+/// million evaluations a run), and for a move that slow the continuous
+/// one's lag of a step is a small angle.
+const MAX_HELD_STEPS: usize = 500;
 
 impl Moves {
     fn new(p: Profile, limits: Option<AttitudeLimits>, sign: f64, alpha_rad: f64, thrust_n: f64) -> Self {
@@ -237,6 +245,7 @@ impl Moves {
         let (mut held, mut jumps) = (Vec::new(), Vec::new());
         let switching = p.switch_s > 0.0 && p.after_rad != p.before_rad;
         let mut lead_s = 0.0;
+        let mut first_offset = 0.0;
         let (first, second) = match limits {
             Some(l) => {
                 let (rate, acc) = (l.rate_rad_s, l.acceleration_rad_s2);
@@ -262,11 +271,20 @@ impl Moves {
                                     break;
                                 }
                             }
+                            let k = held.len();
+                            if k == MAX_HELD_STEPS && ((p.before_rad - x).abs() > LANDED_RAD || w.abs() > LANDED_RAD) {
+                                let m = Move::new(x, w, p.before_rad, rate, acc);
+                                first_offset = (k - 1) as f64 * dt;
+                                kinks.extend(m.kinks().iter().map(|t| t + first_offset).filter(|&t| t > k as f64 * dt));
+                                first = Some(m);
+                            }
                             if switching {
                                 // The held step the switch falls in.
                                 let j = jumps.partition_point(|&t| t <= p.switch_s);
                                 if j < held.len() {
                                     at_switch = (held[j], rates[j]);
+                                } else if let Some(m) = &first {
+                                    at_switch = (m.at(p.switch_s - first_offset), m.rate(p.switch_s - first_offset));
                                 }
                             }
                         }
@@ -303,7 +321,7 @@ impl Moves {
         kinks.retain(|&k| k > 0.0);
         kinks.sort_by(f64::total_cmp);
         kinks.dedup();
-        Self { held, jumps, first, second, lead_s, before: p.before_rad, after: p.after_rad, switch_s: if switching { p.switch_s } else { f64::INFINITY }, sign, alpha_rad, thrust_n, kinks }
+        Self { held, jumps, first, first_offset, second, lead_s, before: p.before_rad, after: p.after_rad, switch_s: if switching { p.switch_s } else { f64::INFINITY }, sign, alpha_rad, thrust_n, kinks }
     }
 
     /// x at predictor time `t` (σ = sign·x).
@@ -325,7 +343,7 @@ impl Moves {
             return x;
         }
         match &self.first {
-            Some(m) => m.at(t),
+            Some(m) => m.at(t - self.first_offset),
             None => self.before,
         }
     }
@@ -611,6 +629,38 @@ mod tests {
         }
         // The second case starts under way through lift up.
         assert!(att.rate_rad_s < 0.0 && att.bank_rad > 0.0);
+    }
+
+    /// A move longer than `MAX_HELD_STEPS` (135° at 1°/s and 1°/s²: 136 s,
+    /// 680 attitude steps of 0.2 s): held step by step for the first 100 s,
+    /// the flown bank to 1e-12 rad, then the continuous move from the last
+    /// held state, within one step's motion (ω·dt = 0.2°) of the flown
+    /// bank, and landed on the command where the flight lands; the
+    /// prediction lands on at most `MAX_HELD_STEPS` held steps.
+    #[test]
+    fn a_slow_move_is_held_for_its_first_steps_then_continuous() {
+        let r = f64::to_radians;
+        let (rate, acc, dt) = (r(1.0), r(1.0), 0.2);
+        let att = Attitude { bank_rad: r(15.0), rate_rad_s: 0.0, rate_limit: rate, acceleration_limit: acc, through_lift_down: false };
+        let target = r(150.0);
+        let profile = Profile::from_attitude(&att, 1.0, target, target, 0.0);
+        let l = AttitudeLimits { rate_rad_s: rate, acceleration_rad_s2: acc, step_s: Some(dt) };
+        let m = Moves::new(profile, Some(l), 1.0, 0.0, 0.0);
+        assert_eq!(m.jumps.len(), MAX_HELD_STEPS);
+        let mut flown = att;
+        let mut landed_at = None;
+        for k in 1..=800 {
+            let b = flown.step(target, dt);
+            let t = (k as f64 - 0.5) * dt;
+            let p = wrap_pi(m.bank(t));
+            let tol = if k <= MAX_HELD_STEPS { 1e-12 } else { rate * dt + 1e-9 };
+            assert!((b - p).abs() <= tol, "step {k}: flown {} deg, predicted {} deg", b.to_degrees(), p.to_degrees());
+            if landed_at.is_none() && (b - target).abs() < 1e-12 {
+                landed_at = Some(k);
+            }
+        }
+        assert!(landed_at.is_some_and(|k| k > MAX_HELD_STEPS && k < 800), "{landed_at:?}");
+        assert!((wrap_pi(m.bank(800.0 * dt)) - target).abs() < 1e-12);
     }
 
     /// The lean prediction (`lean`) against the full simulator's, from the
