@@ -470,11 +470,16 @@ impl GuidedLaw {
         self.predictor.set_search(false);
         if searched? {
             // The switch is now: phase 2 from σ_d.
-            self.phase = Phase::Two;
-            self.magnitude = self.bank_exit;
+            self.switch_to_phase2();
             self.npc(t, x)?;
         }
         Ok(())
+    }
+
+    /// FNPAG's switch: phase 2 from σ_d.
+    fn switch_to_phase2(&mut self) {
+        self.phase = Phase::Two;
+        self.magnitude = self.bank_exit;
     }
 
     /// [`GuidedLaw::fnpag_phase1`]'s search (at the search tolerances):
@@ -691,8 +696,7 @@ impl GuidedLaw {
                 Phase::Two => self.npc(input.time_s, &x)?,
                 Phase::One(last) => match last {
                     Some(ts) if self.tick >= self.switch_tick(ts) => {
-                        self.phase = Phase::Two;
-                        self.magnitude = self.bank_exit;
+                        self.switch_to_phase2();
                         self.npc(input.time_s, &x)?;
                     }
                     _ => self.fnpag_phase1(input.time_s, &x, last)?,
@@ -721,8 +725,7 @@ impl Guidance for GuidedLaw {
             if self.error.is_none() && self.tick >= self.switch_tick(ts) {
                 // FNPAG's switch between two cycles, at its attitude step:
                 // phase 2 from σ_d, corrected from the next cycle.
-                self.phase = Phase::Two;
-                self.magnitude = self.bank_exit;
+                self.switch_to_phase2();
                 self.commanded = self.lateral.sign * self.magnitude;
             }
         }

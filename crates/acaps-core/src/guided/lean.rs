@@ -103,13 +103,7 @@ impl LeanSetup {
     /// The exit leg's relative tolerance (`rtol` its own; the absolute one
     /// scaled with it).
     pub(super) fn set_exit_leg_rtol(&mut self, rtol: f64) {
-        let mut o = self.options.clone();
-        for i in (0..N).filter(|&i| i != HEAT) {
-            let f = rtol / o.rtol[i];
-            o.rtol[i] *= f;
-            o.atol[i] *= f;
-        }
-        self.exit_leg_options = o;
+        self.exit_leg_options = scaled(&self.options, rtol / self.options.rtol[V]);
     }
 
     pub(super) fn new(d: &Dynamics, interface_altitude_m: f64, rtol: f64, thrust_n: f64) -> Self {
@@ -134,15 +128,7 @@ impl LeanSetup {
         options.rtol[HEAT] = 1e30;
         options.atol[HEAT] = 1e30;
         options.max_steps = 100_000;
-        let scaled = |factor: f64| {
-            let mut o = options.clone();
-            for i in (0..N).filter(|&i| i != HEAT) {
-                o.rtol[i] *= factor;
-                o.atol[i] *= factor;
-            }
-            o
-        };
-        let (exit_leg_options, search_options) = (scaled(EXIT_LEG_TOLERANCE_FACTOR), scaled(SEARCH_TOLERANCE_FACTOR));
+        let (exit_leg_options, search_options) = (scaled(&options, EXIT_LEG_TOLERANCE_FACTOR), scaled(&options, SEARCH_TOLERANCE_FACTOR));
         Self {
             r_interface,
             r_table_bottom: d.atmosphere().lower_limit_m().map(|h| (length + h) / length),
@@ -154,6 +140,17 @@ impl LeanSetup {
             usable,
         }
     }
+}
+
+/// `options` with the state's tolerances × `factor` (the heat load's, out
+/// of the error control, as they are).
+fn scaled(options: &Options<N>, factor: f64) -> Options<N> {
+    let mut o = options.clone();
+    for i in (0..N).filter(|&i| i != HEAT) {
+        o.rtol[i] *= factor;
+        o.atol[i] *= factor;
+    }
+    o
 }
 
 /// The equations with the predicted bank: the controls' trigonometry

@@ -259,20 +259,18 @@ impl Moves {
                         Some(dt) => {
                             let (mut x, mut w) = (p.start_rad, p.start_rate_rad_s);
                             let mut rates = Vec::new();
-                            while held.len() < MAX_HELD_STEPS && ((p.before_rad - x).abs() > LANDED_RAD || w.abs() > LANDED_RAD) {
+                            let mut landed = (p.before_rad - x).abs() <= LANDED_RAD && w.abs() <= LANDED_RAD;
+                            while !landed && held.len() < MAX_HELD_STEPS {
                                 w = super::attitude::step_rate(p.before_rad - x, w, rate, acc, dt);
                                 x += w * dt;
-                                let landed = (p.before_rad - x).abs() <= LANDED_RAD;
+                                // Once on the command, the next step's rate is 0 to rounding.
+                                landed = (p.before_rad - x).abs() <= LANDED_RAD;
                                 held.push(if landed { p.before_rad } else { x });
                                 rates.push(w);
                                 jumps.push(held.len() as f64 * dt);
-                                if landed {
-                                    // The next step's rate is 0 to rounding.
-                                    break;
-                                }
                             }
                             let k = held.len();
-                            if k == MAX_HELD_STEPS && ((p.before_rad - x).abs() > LANDED_RAD || w.abs() > LANDED_RAD) {
+                            if !landed {
                                 let m = Move::new(x, w, p.before_rad, rate, acc);
                                 first_offset = (k - 1) as f64 * dt;
                                 kinks.extend(m.kinks().iter().map(|t| t + first_offset).filter(|&t| t > k as f64 * dt));
@@ -445,8 +443,9 @@ impl Predictor {
         self.limits = Some(AttitudeLimits { rate_rad_s, acceleration_rad_s2, step_s: step_s.filter(|&dt| dt > 0.0 && dt.is_finite()) });
     }
 
-    /// Makes the predictions fly at the exit leg's tolerances (the state's
-    /// × `EXIT_LEG_TOLERANCE_FACTOR`, 0.1) or the usual ones. The last
+    /// Makes the predictions fly at the exit leg's tolerances
+    /// ([`Predictor::set_exit_leg_rtol`]; by default the state's ×
+    /// `EXIT_LEG_TOLERANCE_FACTOR`, 0.1) or the usual ones. The last
     /// predictions before the bank freezes set the exit apoapsis, and an
     /// integration error of the whole exit leg is not corrected after
     /// them: on Neptune at Triton's distance (apoapsis sensitivity ~100×
@@ -465,8 +464,9 @@ impl Predictor {
     /// Makes the predictions fly at the switching-time search's tolerances
     /// (the state's × `SEARCH_TOLERANCE_FACTOR`, 10) or the usual ones.
     /// FNPAG phase 1's variable is flown to the nearest attitude step
-    /// (0.2 s), and its cost's scatter at 10× the tolerance moves it by
-    /// milliseconds (docs/model.md §13); the laws ask for it in phase 1.
+    /// (0.2 s) anyway; 10× and 30× left 1000 dispersed Mars 2007 samples
+    /// all captured, 100× lost 257 (docs/model.md §13). The laws ask for
+    /// it in phase 1.
     pub fn set_search(&mut self, on: bool) {
         self.search = on;
     }

@@ -145,10 +145,7 @@ fn build_planet(p: &mut Problems, file: Option<PlanetFile>) -> (Planet, bool) {
     };
     let preset = f.preset.as_deref().map(|name| {
         planet::preset(&name.to_ascii_lowercase()).unwrap_or_else(|| {
-            let hint = match suggest::closest(name, PRESET_NAMES) {
-                Some(c) => format!("did you mean `{c}`? "),
-                None => String::new(),
-            };
+            let hint = suggest::did_you_mean(name, PRESET_NAMES);
             p.push(
                 "planet.preset",
                 format!("{name:?}"),
@@ -386,10 +383,7 @@ fn load_table(p: &mut Problems, value: &str, base_dir: &Path, policy: &TablePoli
     let (path, text) = match policy.read_table(base_dir, value) {
         Ok(found) => found,
         Err(FileError::NotFound { path }) => {
-            let hint = match suggest::closest(value, BUILTIN_TABLES) {
-                Some(c) => format!("did you mean `{c}`? "),
-                None => String::new(),
-            };
+            let hint = suggest::did_you_mean(value, BUILTIN_TABLES);
             p.push(
                 field,
                 format!("{value:?}"),

@@ -170,12 +170,7 @@ impl GuidedSpec {
         if let Some(rtol) = self.rtol {
             return rtol;
         }
-        let s = self.apoapsis_sensitivity_m(radius_m, interface_altitude_m);
-        if s.is_finite() && s > 0.0 {
-            MAX_AUTO_PREDICTOR_RTOL.min(AUTO_PREDICTOR_APOAPSIS_M / s)
-        } else {
-            MAX_AUTO_PREDICTOR_RTOL
-        }
+        self.apoapsis_sensitivity_m(radius_m, interface_altitude_m).map_or(MAX_AUTO_PREDICTOR_RTOL, |s| MAX_AUTO_PREDICTOR_RTOL.min(AUTO_PREDICTOR_APOAPSIS_M / s))
     }
 
     /// The predictor's relative tolerance on the exit leg (climbing, the
@@ -188,21 +183,17 @@ impl GuidedSpec {
     /// leg at 1e-7 and by 0.13 km at 1e-8).
     pub fn exit_leg_rtol(&self, radius_m: f64, interface_altitude_m: f64) -> f64 {
         let rtol = self.predictor_rtol(radius_m, interface_altitude_m);
-        let s = self.apoapsis_sensitivity_m(radius_m, interface_altitude_m);
-        if s.is_finite() && s > 0.0 {
-            rtol.min(EXIT_LEG_APOAPSIS_M / s)
-        } else {
-            rtol
-        }
+        self.apoapsis_sensitivity_m(radius_m, interface_altitude_m).map_or(rtol, |s| rtol.min(EXIT_LEG_APOAPSIS_M / s))
     }
 
     /// S = ∂r_a/∂ln v of the target orbit at the interface (m): 4·a·r_a/r
-    /// (see [`GuidedSpec::predictor_rtol`]).
-    fn apoapsis_sensitivity_m(&self, radius_m: f64, interface_altitude_m: f64) -> f64 {
+    /// (see [`GuidedSpec::predictor_rtol`]); None unless finite and
+    /// positive (a target below the planet's centre, built by hand).
+    fn apoapsis_sensitivity_m(&self, radius_m: f64, interface_altitude_m: f64) -> Option<f64> {
         let r = radius_m + interface_altitude_m;
         let ra = radius_m + self.target_apoapsis_altitude_m;
         let a = 0.5 * (ra + r);
-        4.0 * a * ra / r
+        Some(4.0 * a * ra / r).filter(|s| s.is_finite() && *s > 0.0)
     }
 }
 
@@ -385,10 +376,7 @@ pub(crate) fn build_guided(
         "fnpag" => GuidanceLaw::Fnpag,
         "drag_modulation" => GuidanceLaw::DragModulation,
         _ => {
-            let hint = match super::suggest::closest(name, LAW_NAMES) {
-                Some(c) => format!("did you mean `{c}`? "),
-                None => String::new(),
-            };
+            let hint = super::suggest::did_you_mean(name, LAW_NAMES);
             p.push("guidance.law", format!("{name:?}"), format!("unknown guidance law; {hint}one of {}", LAW_NAMES.join(", ")));
             GuidanceLaw::Npc
         }
@@ -413,10 +401,7 @@ pub(crate) fn build_guided(
         Some("scalar") => DensityEstimate::Scalar,
         None | Some("altitude") => DensityEstimate::Altitude,
         Some(other) => {
-            let hint = match super::suggest::closest(other, DENSITY_ESTIMATE_NAMES) {
-                Some(c) => format!("did you mean `{c}`? "),
-                None => String::new(),
-            };
+            let hint = super::suggest::did_you_mean(other, DENSITY_ESTIMATE_NAMES);
             p.push(
                 "guidance.density_estimate",
                 format!("{other:?}"),
@@ -430,10 +415,7 @@ pub(crate) fn build_guided(
         Some("deadband") => LateralLogic::Deadband,
         Some("planned") => LateralLogic::Planned,
         Some(other) => {
-            let hint = match super::suggest::closest(other, LATERAL_NAMES) {
-                Some(c) => format!("did you mean `{c}`? "),
-                None => String::new(),
-            };
+            let hint = super::suggest::did_you_mean(other, LATERAL_NAMES);
             p.push(
                 "guidance.lateral",
                 format!("{other:?}"),

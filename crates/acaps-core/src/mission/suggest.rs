@@ -55,6 +55,12 @@ pub(crate) fn closest<'a>(word: &str, candidates: &[&'a str]) -> Option<&'a str>
     best.map(|(_, c)| c)
 }
 
+/// "did you mean `x`? " (with its trailing space, to lead a message) or
+/// nothing, when no candidate is close.
+pub(crate) fn did_you_mean(word: &str, candidates: &[&str]) -> String {
+    closest(word, candidates).map_or_else(String::new, |c| format!("did you mean `{c}`? "))
+}
+
 /// "did you mean `x`?" or "allowed: `a`, `b`, …".
 pub(crate) fn hint(word: &str, candidates: &[&str]) -> String {
     match closest(word, candidates) {
